@@ -1,0 +1,37 @@
+#pragma once
+// Cubic MPS weight function of Shakibaeinia & Jin (2010), SPEC eq. (11):
+//   W(r) = (1 - r/re)^3  for 0 <= r < re,   0 otherwise.
+// Non-singular (W(0) = 1), which keeps close particle pairs bounded.
+
+#include <concepts>
+#include <string_view>
+
+#include "mps/core/concepts.hpp"
+#include "mps/core/error.hpp"
+
+namespace mps::kernels {
+
+template <std::floating_point S = double>
+struct Cubic {
+  using scalar = S;
+  static constexpr std::string_view name = "cubic (Shakibaeinia & Jin 2010)";
+
+  explicit constexpr Cubic(S effective_radius) : re(effective_radius), inv_re(S(1) / effective_radius) {
+    if (!(effective_radius > S(0))) throw InvalidArgument("kernel: effective radius re must be > 0 m");
+  }
+
+  [[nodiscard]] constexpr S radius() const noexcept { return re; }
+
+  [[nodiscard]] constexpr S operator()(S r) const noexcept {
+    if (r >= re) return S(0);
+    const S s = S(1) - r * inv_re;
+    return s * s * s;
+  }
+
+  S re;
+  S inv_re;
+};
+
+static_assert(Kernel<Cubic<>>);
+
+}  // namespace mps::kernels

@@ -1,0 +1,38 @@
+#pragma once
+// Original MPS weight function of Koshizuka & Oka (1996):
+//   W(r) = re/r - 1  for 0 < r < re,   0 otherwise.
+// Singular at r = 0: a coincident particle pair gives an infinite weight,
+// which the solver's finiteness check reports instead of hiding.
+
+#include <concepts>
+#include <limits>
+#include <string_view>
+
+#include "mps/core/concepts.hpp"
+#include "mps/core/error.hpp"
+
+namespace mps::kernels {
+
+template <std::floating_point S = double>
+struct Koshizuka {
+  using scalar = S;
+  static constexpr std::string_view name = "re/r - 1 (Koshizuka & Oka 1996)";
+
+  explicit constexpr Koshizuka(S effective_radius) : re(effective_radius) {
+    if (!(effective_radius > S(0))) throw InvalidArgument("kernel: effective radius re must be > 0 m");
+  }
+
+  [[nodiscard]] constexpr S radius() const noexcept { return re; }
+
+  [[nodiscard]] constexpr S operator()(S r) const noexcept {
+    if (r >= re) return S(0);
+    if (r <= S(0)) return std::numeric_limits<S>::infinity();
+    return re / r - S(1);
+  }
+
+  S re;
+};
+
+static_assert(Kernel<Koshizuka<>>);
+
+}  // namespace mps::kernels

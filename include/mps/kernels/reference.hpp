@@ -1,0 +1,89 @@
+#pragma once
+// Reference quantities of a kernel for a particle lattice of spacing l0:
+//  - n0, the number density of a fully supported particle (SPEC eq. 3), and
+//  - lambda, the Laplacian correction (SPEC eq. 10).
+// Two ways, both from Koshizuka & Oka (1996):
+//  - lattice_reference: discrete sums over the regular lattice (square in 2D,
+//    cubic in 3D). This is what the solver uses: with it the gradient of a
+//    linear field and the Laplacian of a quadratic field are exact on the lattice.
+//  - integral_reference: the continuous forms, n0 = (1/l0^D) * int W dv
+//    (SPEC eq. 4 with N = 1/l0^D) and lambda = int W R^2 dv / int W dv
+//    (SPEC eq. 10), for comparison.
+
+#include <cmath>
+#include <numbers>
+
+#include "mps/core/concepts.hpp"
+#include "mps/core/error.hpp"
+#include "mps/core/vec.hpp"
+
+namespace mps::kernels {
+
+template <std::floating_point S>
+struct Reference {
+  S n0;      ///< number density of a fully supported particle [-]
+  S lambda;  ///< Laplacian correction [m^2]
+};
+
+/// Discrete n0 and lambda of a fully supported particle of the D-dimensional
+/// regular lattice of spacing l0.
+template <int D, Kernel K>
+  requires Dimension<D>
+[[nodiscard]] Reference<typename K::scalar> lattice_reference(const K& w, typename K::scalar l0) {
+  using S = typename K::scalar;
+  if (!(l0 > S(0))) throw InvalidArgument("lattice_reference: spacing l0 must be > 0 m");
+  const int m = static_cast<int>(std::ceil(w.radius() / l0));
+  S sum_w = 0, sum_wr2 = 0;
+  int k[3] = {0, 0, 0};
+  const int kz_lo = (D == 3) ? -m : 0, kz_hi = (D == 3) ? m : 0;
+  for (k[2] = kz_lo; k[2] <= kz_hi; ++k[2])
+    for (k[1] = -m; k[1] <= m; ++k[1])
+      for (k[0] = -m; k[0] <= m; ++k[0]) {
+        const int k2 = k[0] * k[0] + k[1] * k[1] + k[2] * k[2];
+        if (k2 == 0) continue;
+        const S r = l0 * std::sqrt(static_cast<S>(k2));
+        const S wr = w(r);
+        sum_w += wr;
+        sum_wr2 += wr * r * r;
+      }
+  return {sum_w, sum_wr2 / sum_w};
+}
+
+namespace detail {
+
+/// Radial integral int_0^re f(r) (surface of the unit D-sphere) r^(D-1) dr by
+/// composite 8-point Gauss-Legendre (exact for the polynomial kernels here;
+/// the nodes are never at r = 0, so re/r - 1 is integrable too).
+template <int D, std::floating_point S, class F>
+S radial_integral(S re, F f) {
+  constexpr double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
+  constexpr double wt[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+  constexpr int panels = 64;
+  const S h = re / panels;
+  S sum = 0;
+  for (int p = 0; p < panels; ++p) {
+    const S mid = (S(p) + S(0.5)) * h;
+    for (int q = 0; q < 4; ++q)
+      for (int sgn = -1; sgn <= 1; sgn += 2) {
+        const S r = mid + S(sgn) * S(x[q]) * h / 2;
+        sum += S(wt[q]) * (h / 2) * f(r) * (D == 2 ? r : r * r);
+      }
+  }
+  const S surface = (D == 2) ? S(2) * std::numbers::pi_v<S> : S(4) * std::numbers::pi_v<S>;
+  return surface * sum;
+}
+
+}  // namespace detail
+
+/// Continuous n0 and lambda (SPEC eq. 4 and 10) for a lattice of spacing l0.
+template <int D, Kernel K>
+  requires Dimension<D>
+[[nodiscard]] Reference<typename K::scalar> integral_reference(const K& w, typename K::scalar l0) {
+  using S = typename K::scalar;
+  if (!(l0 > S(0))) throw InvalidArgument("integral_reference: spacing l0 must be > 0 m");
+  const S iw = detail::radial_integral<D>(w.radius(), [&](S r) { return w(r); });
+  const S iwr2 = detail::radial_integral<D>(w.radius(), [&](S r) { return w(r) * r * r; });
+  return {iw / std::pow(l0, S(D)), iwr2 / iw};
+}
+
+}  // namespace mps::kernels

@@ -1,0 +1,203 @@
+#pragma once
+// Cell-linked list for fixed-radius neighbour search.
+//
+// The box [lo, hi] is cut into cells of edge >= the search radius; a counting
+// sort puts the particles of each cell next to each other (CSR: cell_start +
+// sorted indices), so the neighbours of a particle lie in the 3^D cells around
+// its own. Rebuilt from scratch every time positions change enough, in O(N).
+// In row-major cell order the three cells of one stencil row are contiguous in
+// the sorted array, so each row is a single range (3 ranges in 2D, 9 in 3D).
+//
+// A point outside the box is an error (InvalidArgument naming the point),
+// never silently dropped or clamped into an edge cell.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "mps/core/error.hpp"
+#include "mps/neighbors/neighbor_list.hpp"
+
+namespace mps::neighbors {
+
+template <int D, std::floating_point S = double>
+  requires Dimension<D>
+class CellList {
+ public:
+  using Point = Vec<D, S>;
+
+  /// A grid over the closed box [lo, hi] with cells of edge at least `cell_size`.
+  CellList(const Point& lo, const Point& hi, S cell_size) : lo_(lo), hi_(hi), h_(cell_size) {
+    if (!(cell_size > S(0)) || !std::isfinite(cell_size))
+      throw InvalidArgument("CellList: cell size must be finite and > 0 m");
+    std::size_t total = 1;
+    for (int d = 0; d < D; ++d) {
+      if (!(hi[d] >= lo[d]) || !std::isfinite(lo[d]) || !std::isfinite(hi[d]))
+        throw InvalidArgument("CellList: box must satisfy lo <= hi with finite bounds");
+      const double cells = std::max(1.0, std::ceil(static_cast<double>((hi[d] - lo[d]) / cell_size)));
+      if (cells > 1e8) throw InvalidArgument("CellList: more than 1e8 cells along one axis; enlarge the cell size");
+      dims_[d] = static_cast<Index>(cells);
+      total *= dims_[d];
+    }
+    if (total > std::numeric_limits<Index>::max() / 2)
+      throw InvalidArgument("CellList: too many cells for 32-bit indices; enlarge the cell size or shrink the box");
+    cell_start_.assign(total + 1, 0);
+    inv_h_ = S(1) / h_;
+  }
+
+  [[nodiscard]] S cell_size() const noexcept { return h_; }
+  [[nodiscard]] const std::array<Index, D>& dims() const noexcept { return dims_; }
+  [[nodiscard]] std::size_t cell_count() const noexcept { return cell_start_.size() - 1; }
+  [[nodiscard]] const Point& lo() const noexcept { return lo_; }
+  [[nodiscard]] const Point& hi() const noexcept { return hi_; }
+
+  /// Whether p lies in the closed box.
+  [[nodiscard]] bool contains(const Point& p) const noexcept {
+    for (int d = 0; d < D; ++d)
+      if (!(p[d] >= lo_[d] && p[d] <= hi_[d])) return false;
+    return true;
+  }
+
+  /// Sorts the points into cells. Throws InvalidArgument for a point outside the box.
+  void build(const VecField<D, S>& x) {
+    const auto n = static_cast<std::size_t>(x.cols());
+    if (n >= std::numeric_limits<Index>::max()) throw InvalidArgument("CellList: too many points for 32-bit indices");
+    cell_of_.resize(n);
+    sorted_.resize(n);
+    std::ptrdiff_t bad = -1;
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
+      const Point p = x.col(i);
+      if (!contains(p)) {
+#pragma omp critical(mps_cell_list_bad)
+        if (bad < 0 || i < bad) bad = i;
+        cell_of_[static_cast<std::size_t>(i)] = 0;
+        continue;
+      }
+      cell_of_[static_cast<std::size_t>(i)] = cell_index(p);
+    }
+    if (bad >= 0) {
+      std::ostringstream msg;
+      msg << "CellList: point " << bad << " at (" << x.col(bad).transpose() << ") m is outside the search box [("
+          << lo_.transpose() << "), (" << hi_.transpose() << ")] m";
+      throw InvalidArgument(msg.str());
+    }
+    // Counting sort by cell (stable: within a cell, increasing particle index).
+    std::fill(cell_start_.begin(), cell_start_.end(), 0);
+    for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
+    for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c) cell_start_[c + 1] += cell_start_[c];
+    cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) sorted_[cursor_[cell_of_[i]]++] = static_cast<Index>(i);
+  }
+
+  /// Particle indices ordered by cell (row-major, x fastest): a permutation
+  /// that `Particles::permute` can apply to improve memory locality.
+  [[nodiscard]] const std::vector<Index>& cell_order() const noexcept { return sorted_; }
+  [[nodiscard]] const std::vector<Index>& cell_of() const noexcept { return cell_of_; }
+
+  /// Calls f(j) for every point j in the 3^D cells around cell `c` (the
+  /// candidates of a point in that cell; includes the point itself).
+  template <class F>
+  void for_each_candidate(Index c, F&& f) const {
+    std::array<Index, D> cc;
+    Index rest = c;
+    for (int d = 0; d < D; ++d) {
+      cc[d] = rest % dims_[d];
+      rest /= dims_[d];
+    }
+    const Index x_lo = cc[0] > 0 ? cc[0] - 1 : 0;
+    const Index x_hi = std::min<Index>(cc[0] + 1, dims_[0] - 1);
+    auto row = [&](Index base) {
+      const Index b = cell_start_[base + x_lo], e = cell_start_[base + x_hi + 1];
+      for (Index k = b; k < e; ++k) f(sorted_[k]);
+    };
+    const Index y_lo = cc[1] > 0 ? cc[1] - 1 : 0, y_hi = std::min<Index>(cc[1] + 1, dims_[1] - 1);
+    if constexpr (D == 2) {
+      for (Index y = y_lo; y <= y_hi; ++y) row(y * dims_[0]);
+    } else {
+      const Index z_lo = cc[2] > 0 ? cc[2] - 1 : 0, z_hi = std::min<Index>(cc[2] + 1, dims_[2] - 1);
+      for (Index z = z_lo; z <= z_hi; ++z)
+        for (Index y = y_lo; y <= y_hi; ++y) row((z * dims_[1] + y) * dims_[0]);
+    }
+  }
+
+  /// Full neighbour list of the points last passed to build(): every j != i
+  /// with |x_j - x_i| < radius. radius must not exceed the cell size.
+  void neighbor_list(const VecField<D, S>& x, S radius, NeighborList& out) {
+    if (!(radius > S(0)) || radius > h_)
+      throw InvalidArgument("CellList::neighbor_list: radius must be in (0, cell size]");
+    const auto n = static_cast<std::size_t>(x.cols());
+    if (n != cell_of_.size()) throw InvalidArgument("CellList::neighbor_list: positions differ from the last build()");
+    const S r2 = radius * radius;
+    out.offset.resize(n + 1);
+    int threads = 1;
+#ifdef _OPENMP
+    threads = omp_get_max_threads();
+#endif
+    if (static_cast<int>(local_.size()) < threads) local_.resize(static_cast<std::size_t>(threads));
+    // One pass: each thread fills a contiguous range of particles into its own
+    // buffer (kept between builds), then the buffers are concatenated.
+    bool overflow = false;
+#pragma omp parallel num_threads(threads)
+    {
+      int t = 0, nt = 1;
+#ifdef _OPENMP
+      t = omp_get_thread_num();
+      nt = omp_get_num_threads();
+#endif
+      const std::size_t b = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+      const std::size_t e = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+      auto& buf = local_[static_cast<std::size_t>(t)];
+      buf.clear();
+      for (std::size_t i = b; i < e; ++i) {
+        const Point xi = x.col(static_cast<Eigen::Index>(i));
+        const auto before = buf.size();
+        for_each_candidate(cell_of_[i], [&](Index j) {
+          if (j != i && (x.col(j) - xi).squaredNorm() < r2) buf.push_back(j);
+        });
+        out.offset[i + 1] = static_cast<Index>(buf.size() - before);  // count for now
+      }
+#pragma omp barrier
+#pragma omp single
+      {
+        std::size_t total = 0;
+        out.offset[0] = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          total += out.offset[i + 1];
+          if (total > std::numeric_limits<Index>::max()) overflow = true;
+          out.offset[i + 1] = static_cast<Index>(total);
+        }
+        if (!overflow) out.index.resize(total);
+      }
+      if (!overflow && b < e) std::copy(buf.begin(), buf.end(), out.index.begin() + out.offset[b]);
+    }
+    if (overflow) throw InvalidArgument("CellList::neighbor_list: more than 2^32 pairs; reduce N or the radius");
+  }
+
+  /// Cell of a point inside the box (row-major, x fastest).
+  [[nodiscard]] Index cell_index(const Point& p) const noexcept {
+    Index c = 0;
+    for (int d = D - 1; d >= 0; --d) {
+      auto k = static_cast<Index>((p[d] - lo_[d]) * inv_h_);
+      if (k >= dims_[d]) k = dims_[d] - 1;  // p[d] == hi[d] exactly, or round-off at the last face
+      c = c * dims_[d] + k;
+    }
+    return c;
+  }
+
+ private:
+  Point lo_, hi_;
+  S h_, inv_h_;
+  std::array<Index, D> dims_{};
+  std::vector<Index> cell_start_, cursor_, cell_of_, sorted_;
+  std::vector<std::vector<Index>> local_;
+};
+
+}  // namespace mps::neighbors

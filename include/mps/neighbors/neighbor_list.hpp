@@ -1,0 +1,25 @@
+#pragma once
+// Compressed-row (CSR) list of neighbours: the neighbours of particle i are
+// index[offset[i] .. offset[i+1]). Every search in this folder produces one; the
+// operators consume it. A full list: each pair appears once from each side.
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "mps/core/vec.hpp"
+
+namespace mps::neighbors {
+
+struct NeighborList {
+  std::vector<Index> offset;  ///< size() + 1 entries
+  std::vector<Index> index;   ///< neighbour indices, grouped by particle
+
+  [[nodiscard]] std::size_t size() const noexcept { return offset.empty() ? 0 : offset.size() - 1; }
+  [[nodiscard]] std::size_t pairs() const noexcept { return index.size(); }
+  [[nodiscard]] std::span<const Index> operator[](std::size_t i) const noexcept {
+    return {index.data() + offset[i], index.data() + offset[i + 1]};
+  }
+};
+
+}  // namespace mps::neighbors

@@ -1,0 +1,152 @@
+// Cell-list neighbour search against the brute-force oracle: same pair set.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <random>
+#include <string>
+
+#include "mps/neighbors/brute_force.hpp"
+#include "mps/neighbors/cell_list.hpp"
+
+using mps::neighbors::NeighborList;
+
+namespace {
+
+template <int D>
+mps::VecField<D> random_points(std::size_t n, double extent, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, extent);
+  mps::VecField<D> x(D, static_cast<Eigen::Index>(n));
+  for (Eigen::Index i = 0; i < x.cols(); ++i)
+    for (int d = 0; d < D; ++d) x(d, i) = u(rng);
+  return x;
+}
+
+// Regular lattice of spacing l0 with a uniform jitter of +-jitter*l0 per axis.
+template <int D>
+mps::VecField<D> jittered_lattice(std::size_t n, double l0, double jitter, unsigned seed) {
+  const auto side = static_cast<std::size_t>(std::ceil(std::pow(double(n), 1.0 / D)));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-jitter * l0, jitter * l0);
+  mps::VecField<D> x(D, static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t rest = i;
+    for (int d = 0; d < D; ++d) {
+      x(d, static_cast<Eigen::Index>(i)) = (double(rest % side) + 0.5) * l0 + u(rng);
+      rest /= side;
+    }
+  }
+  return x;
+}
+
+std::vector<std::vector<mps::Index>> as_sets(const NeighborList& nl) {
+  std::vector<std::vector<mps::Index>> s(nl.size());
+  for (std::size_t i = 0; i < nl.size(); ++i) {
+    s[i].assign(nl[i].begin(), nl[i].end());
+    std::sort(s[i].begin(), s[i].end());
+  }
+  return s;
+}
+
+// Keeps the oracle's neighbours closer than r (exact subset of a larger-radius
+// brute-force list, so one O(N^2) pass serves several radii).
+template <int D>
+std::vector<std::vector<mps::Index>> restrict_to(const std::vector<std::vector<mps::Index>>& big,
+                                                 const mps::VecField<D>& x, double r) {
+  std::vector<std::vector<mps::Index>> out(big.size());
+  for (std::size_t i = 0; i < big.size(); ++i)
+    for (auto j : big[i])
+      if ((x.col(j) - x.col(static_cast<Eigen::Index>(i))).squaredNorm() < r * r) out[i].push_back(j);
+  return out;
+}
+
+template <int D>
+std::size_t check_cell_list(const mps::VecField<D>& x, const mps::Vec<D>& lo, const mps::Vec<D>& hi, double radius,
+                            const std::vector<std::vector<mps::Index>>& expected) {
+  mps::neighbors::CellList<D> cells(lo, hi, radius);
+  cells.build(x);
+  NeighborList nl;
+  cells.neighbor_list(x, radius, nl);
+  REQUIRE(nl.size() == static_cast<std::size_t>(x.cols()));
+  const auto got = as_sets(nl);
+  std::size_t mismatches = 0;
+  for (std::size_t i = 0; i < got.size(); ++i) mismatches += (got[i] != expected[i]);
+  CHECK(mismatches == 0);
+  return nl.pairs();
+}
+
+template <int D>
+void compare_on(const mps::VecField<D>& x, double l0, const char* what) {
+  // Box: the points' bounding box, widened by a ragged, non-cell-multiple margin.
+  const mps::Vec<D> lo = x.rowwise().minCoeff().array() - 0.37 * l0;
+  const mps::Vec<D> hi = x.rowwise().maxCoeff().array() + 0.61 * l0;
+  NeighborList oracle;
+  mps::neighbors::brute_force<D>(x, 4.0 * l0, oracle);
+  const auto big = as_sets(oracle);
+  for (double ratio : {2.1, 3.1, 4.0}) {
+    INFO(what << ", D = " << D << ", N = " << x.cols() << ", re/l0 = " << ratio);
+    const auto expected = restrict_to<D>(big, x, ratio * l0);
+    std::size_t total = 0;
+    for (const auto& e : expected) total += e.size();
+    CHECK(check_cell_list<D>(x, lo, hi, ratio * l0, expected) == total);
+    CHECK(total > 0);
+  }
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("cell list equals brute force on random and jittered sets", "[neighbors]", ((int D), D), 2,
+                       3) {
+  const double l0 = 0.01;
+  for (std::size_t n : {std::size_t{1000}, std::size_t{100000}}) {
+    const double extent = l0 * std::pow(double(n), 1.0 / D);
+    compare_on<D>(random_points<D>(n, extent, 42 + D), l0, "random");
+    compare_on<D>(jittered_lattice<D>(n, l0, 0.1, 7 + D), l0, "jittered lattice");
+  }
+}
+
+TEMPLATE_TEST_CASE_SIG("cell list edge cases: faces, empty cells, one cell", "[neighbors]", ((int D), D), 2, 3) {
+  SECTION("points exactly on cell faces and pairs exactly at the radius") {
+    // Spacing 0.5 with cell edge 1: every other lattice plane is a cell face,
+    // and pairs at distance exactly 1 = radius must be excluded (r < re).
+    const auto x = jittered_lattice<D>(D == 2 ? 400 : 512, 0.5, 0.0, 1);
+    mps::Vec<D> lo = mps::Vec<D>::Constant(0.25), hi = x.rowwise().maxCoeff();
+    NeighborList oracle;
+    mps::neighbors::brute_force<D>(x, 1.0, oracle);
+    check_cell_list<D>(x, lo, hi, 1.0, as_sets(oracle));
+  }
+  SECTION("clustered points leave most cells empty") {
+    auto x = random_points<D>(600, 0.05, 3);
+    x.rightCols(300).array() += 0.9;  // second cluster far away
+    const mps::Vec<D> lo = mps::Vec<D>::Zero(), hi = mps::Vec<D>::Constant(1.0);
+    NeighborList oracle;
+    mps::neighbors::brute_force<D>(x, 0.02, oracle);
+    mps::neighbors::CellList<D> probe(lo, hi, 0.02);
+    CHECK(probe.cell_count() == static_cast<std::size_t>(std::pow(50, D)));
+    check_cell_list<D>(x, lo, hi, 0.02, as_sets(oracle));
+  }
+  SECTION("a box smaller than one cell") {
+    const auto x = random_points<D>(200, 0.1, 5);
+    const mps::Vec<D> lo = mps::Vec<D>::Zero(), hi = mps::Vec<D>::Constant(0.1);
+    mps::neighbors::CellList<D> one(lo, hi, 0.5);
+    CHECK(one.cell_count() == 1);
+    NeighborList oracle;
+    mps::neighbors::brute_force<D>(x, 0.5, oracle);
+    check_cell_list<D>(x, lo, hi, 0.5, as_sets(oracle));
+  }
+  SECTION("a point outside the box is an error that names it") {
+    auto x = random_points<D>(50, 1.0, 9);
+    x(0, 17) = 1.5;
+    mps::neighbors::CellList<D> cells(mps::Vec<D>::Zero(), mps::Vec<D>::Constant(1.0), 0.1);
+    CHECK_THROWS_WITH(cells.build(x), Catch::Contains("point 17") && Catch::Contains("outside"));
+    x(0, 17) = std::numeric_limits<double>::quiet_NaN();
+    CHECK_THROWS_AS(cells.build(x), mps::InvalidArgument);
+  }
+  SECTION("a radius beyond the cell size is refused") {
+    const auto x = random_points<D>(50, 1.0, 9);
+    mps::neighbors::CellList<D> cells(mps::Vec<D>::Zero(), mps::Vec<D>::Constant(1.0), 0.1);
+    cells.build(x);
+    NeighborList nl;
+    CHECK_THROWS_AS(cells.neighbor_list(x, 0.2, nl), mps::InvalidArgument);
+  }
+}

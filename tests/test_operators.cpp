@@ -1,0 +1,146 @@
+// MPS operators on a regular lattice patch, evaluated at particles whose
+// kernel support lies entirely inside the patch. With the lattice n0 and
+// lambda, the operators are exact for these fields (Koshizuka & Oka 1996):
+//  - gradient of a linear field: sum_j (a.r_ij) r_ij W/r^2 = (n0/D) a, because
+//    the lattice second-moment tensor sum r r^T W/r^2 is isotropic (n0/D) I;
+//  - divergence of u = A x: trace(A) for the same reason;
+//  - Laplacian of |x|^2: sum_j (2 x_i.r_ij + r^2) W = lambda n0 (odd terms cancel),
+//    so 2D/(lambda n0) * lambda n0 = 2D.
+// The only error left is floating-point round-off in sums of ~10-250 terms of
+// size |grad|*l0; a relative tolerance of 1e-11 leaves room for that and for
+// the patch offset from the origin, and fails for any real discretisation error
+// (the jittered check below shows the size of a genuine O(jitter) error).
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "mps/kernels/cubic.hpp"
+#include "mps/kernels/koshizuka.hpp"
+#include "mps/kernels/reference.hpp"
+#include "mps/neighbors/cell_list.hpp"
+#include "mps/operators/divergence.hpp"
+#include "mps/operators/gradient.hpp"
+#include "mps/operators/laplacian.hpp"
+#include "mps/operators/number_density.hpp"
+
+using mps::kernels::Cubic;
+using mps::kernels::Koshizuka;
+
+namespace {
+
+template <int D>
+struct Patch {
+  mps::VecField<D> x;
+  std::vector<std::size_t> interior;  // fully supported particles
+  mps::neighbors::NeighborList nl;
+};
+
+template <int D, class K>
+Patch<D> make_patch(const K& w, double l0, double jitter = 0.0) {
+  const int m = static_cast<int>(std::ceil(w.radius() / l0));
+  const int side = 2 * m + 5;
+  const int count = D == 2 ? side * side : side * side * side;
+  const mps::Vec<D> origin = mps::Vec<D>::Constant(0.3);  // away from 0: tests translation invariance
+  Patch<D> p;
+  p.x.resize(D, count);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-jitter * l0, jitter * l0);
+  for (int i = 0; i < count; ++i) {
+    int rest = i;
+    bool inner = true;
+    for (int d = 0; d < D; ++d) {
+      const int k = rest % side;
+      rest /= side;
+      p.x(d, i) = origin[d] + k * l0 + u(rng);
+      inner = inner && k >= m && k < side - m;
+    }
+    if (inner) p.interior.push_back(static_cast<std::size_t>(i));
+  }
+  const mps::Vec<D> lo = p.x.rowwise().minCoeff().array() - l0, hi = p.x.rowwise().maxCoeff().array() + l0;
+  mps::neighbors::CellList<D> cells(lo, hi, w.radius());
+  cells.build(p.x);
+  cells.neighbor_list(p.x, w.radius(), p.nl);
+  return p;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("operators are exact on the lattice for linear and quadratic fields", "[operators]",
+                       ((int D, class K), D, K), (2, Cubic<double>), (3, Cubic<double>), (2, Koshizuka<double>),
+                       (3, Koshizuka<double>)) {
+  const double l0 = 0.01;
+  for (double ratio : {2.1, 3.1, 4.0}) {
+    INFO("D = " << D << ", re/l0 = " << ratio);
+    const K w(ratio * l0);
+    const auto ref = mps::kernels::lattice_reference<D>(w, l0);
+    const auto patch = make_patch<D>(w, l0);
+    const auto& x = patch.x;
+    REQUIRE(!patch.interior.empty());
+
+    mps::ScalarField<> n;
+    mps::operators::number_density<D>(x, patch.nl, w, n);
+    for (auto i : patch.interior) CHECK(n[Eigen::Index(i)] == Approx(ref.n0).epsilon(1e-12));
+
+    // Linear scalar field phi = a.x + b.
+    mps::Vec<D> a;
+    for (int d = 0; d < D; ++d) a[d] = 1.5 - 0.7 * d;
+    const mps::ScalarField<> phi = ((a.transpose() * x).array() + 4.0).transpose();
+    mps::VecField<D> g, gmin;
+    mps::operators::gradient<D>(x, patch.nl, w, phi, ref.n0, g);
+    mps::operators::gradient_min<D>(x, patch.nl, w, phi, ref.n0, gmin);
+    for (auto i : patch.interior) {
+      CHECK((g.col(Eigen::Index(i)) - a).norm() <= 1e-11 * a.norm());
+      // Minimum form: the extra term (phi_i - phi_hat) sum r_ij W/r^2 vanishes on
+      // the symmetric lattice, so it is exact too.
+      CHECK((gmin.col(Eigen::Index(i)) - a).norm() <= 1e-11 * a.norm());
+    }
+
+    // Quadratic field |x|^2: Laplacian = 2D.
+    const mps::ScalarField<> q = x.colwise().squaredNorm().transpose().array();
+    mps::ScalarField<> lap;
+    mps::operators::laplacian<D>(x, patch.nl, w, q, ref.n0, ref.lambda, lap);
+    for (auto i : patch.interior) CHECK(lap[Eigen::Index(i)] == Approx(2.0 * D).epsilon(1e-11));
+
+    // Vector Laplacian of u = (|x|^2, 3|x|^2, ...) gives (2D, 6D, ...).
+    mps::VecField<D> uq(D, x.cols()), lapu;
+    for (int d = 0; d < D; ++d) uq.row(d) = (1.0 + 2.0 * d) * x.colwise().squaredNorm();
+    mps::operators::laplacian<D>(x, patch.nl, w, uq, ref.n0, ref.lambda, lapu);
+    for (auto i : patch.interior)
+      for (int d = 0; d < D; ++d) CHECK(lapu(d, Eigen::Index(i)) == Approx(2.0 * D * (1.0 + 2.0 * d)).epsilon(1e-11));
+
+    // Linear vector field u = A x + c: divergence = trace(A).
+    Eigen::Matrix<double, D, D> A;
+    for (int r = 0; r < D; ++r)
+      for (int c = 0; c < D; ++c) A(r, c) = 0.3 * r - 0.9 * c + (r == c ? 2.0 : 0.0);
+    const mps::VecField<D> u = (A * x).colwise() + mps::Vec<D>::Constant(2.0);
+    mps::ScalarField<> div;
+    mps::operators::divergence<D>(x, patch.nl, w, u, ref.n0, div);
+    for (auto i : patch.interior) CHECK(div[Eigen::Index(i)] == Approx(A.trace()).epsilon(1e-11));
+  }
+}
+
+TEST_CASE("operators are not exact on a jittered lattice (the exactness test can fail)", "[operators]") {
+  const Cubic<double> w(3.1 * 0.01);
+  const auto ref = mps::kernels::lattice_reference<2>(w, 0.01);
+  const auto patch = make_patch<2>(w, 0.01, 0.2);
+  const mps::ScalarField<> q = patch.x.colwise().squaredNorm().transpose().array();
+  mps::ScalarField<> lap;
+  mps::operators::laplacian<2>(patch.x, patch.nl, w, q, ref.n0, ref.lambda, lap);
+  double worst = 0;
+  for (auto i : patch.interior) worst = std::max(worst, std::abs(lap[Eigen::Index(i)] - 4.0));
+  CHECK(worst > 1e-3);
+}
+
+TEST_CASE("active filter: inactive particles neither receive nor contribute", "[operators]") {
+  const Cubic<double> w(2.1 * 0.01);
+  const auto patch = make_patch<2>(w, 0.01);
+  const auto ref = mps::kernels::lattice_reference<2>(w, 0.01);
+  mps::ScalarField<> n_all, n_even;
+  mps::operators::number_density<2>(patch.x, patch.nl, w, n_all);
+  mps::operators::number_density<2>(patch.x, patch.nl, w, n_even, [](std::size_t i) { return i % 2 == 0; });
+  for (auto i : patch.interior) {
+    if (i % 2) CHECK(n_even[Eigen::Index(i)] == 0.0);
+    else CHECK(n_even[Eigen::Index(i)] < n_all[Eigen::Index(i)]);
+  }
+  CHECK(n_all[Eigen::Index(patch.interior.front())] == Approx(ref.n0));
+}
