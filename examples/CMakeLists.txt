@@ -1,1 +1,6 @@
-
+foreach(example hydrostatic martin_moyce)
+  add_executable(${example} ${example}.cpp)
+  target_link_libraries(${example} PRIVATE mps::mps CLI11::CLI11)
+  target_include_directories(${example} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  mps_project_target(${example})
+endforeach()

@@ -4,6 +4,11 @@
 // in the compiler message instead of deep inside a template.
 
 #include <concepts>
+#include <vector>
+
+#include "mps/core/kind.hpp"
+#include "mps/core/vec.hpp"
+#include "mps/neighbors/neighbor_list.hpp"
 
 namespace mps {
 
@@ -36,5 +41,40 @@ concept EquationOfState = requires(const E& e, typename E::scalar x) {
   { e.density() } -> std::same_as<typename E::scalar>;
   requires std::constructible_from<E, typename E::scalar, typename E::scalar>;
 };
+
+/// A free-surface detector: `is_surface(n, n0)` for the number density after
+/// the prediction step; constructible from its threshold.
+template <class F, class S>
+concept FreeSurfaceTest = std::constructible_from<F, S> && requires(const F& f, S n) {
+  { f.is_surface(n, n) } -> std::convertible_to<bool>;
+};
+
+/// A turbulence closure: `enabled` says whether it adds an eddy viscosity;
+/// constructible from its model constant (e.g. Cs).
+template <class T>
+concept TurbulenceModel = std::constructible_from<T, double> && requires {
+  { T::enabled } -> std::convertible_to<bool>;
+};
+
+/// A solid-boundary treatment: which kinds carry pressure and enter the
+/// pressure gradient, how wall pressure is limited, how many dummy layers.
+template <class B>
+concept BoundaryHandler = requires(Kind k, double p, double re) {
+  { B::in_pressure_gradient(k) } -> std::convertible_to<bool>;
+  { B::has_pressure(k) } -> std::convertible_to<bool>;
+  { B::wall_pressure(p) } -> std::convertible_to<double>;
+  { B::dummy_layers(re, re) } -> std::convertible_to<int>;
+};
+
+/// A fixed-radius neighbour search over a box: build(x), then a CSR list of
+/// the pairs closer than a radius <= its cell size, and an order of the
+/// particles that improves locality.
+template <class N, int D, class S>
+concept NeighborSearch = std::constructible_from<N, Vec<D, S>, Vec<D, S>, S> &&
+    requires(N& n, const VecField<D, S>& x, S r, neighbors::NeighborList& out) {
+      n.build(x);
+      n.neighbor_list(x, r, out);
+      { n.cell_order() } -> std::convertible_to<const std::vector<Index>&>;
+    };
 
 }  // namespace mps

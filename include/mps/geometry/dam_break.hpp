@@ -1,0 +1,73 @@
+#pragma once
+// One description of a 2D dam break in a rectangular tank, from which every
+// case is built: tank, water column against the upstream wall, optional
+// still water downstream, optional gate lifted at a constant speed, and the
+// probe positions. x is measured from the inner face of the upstream wall,
+// y from the bed.
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "mps/boundary/wall_and_dummy.hpp"
+#include "mps/core/error.hpp"
+#include "mps/core/particles.hpp"
+#include "mps/geometry/lattice.hpp"
+
+namespace mps::geometry {
+
+template <std::floating_point S = double>
+struct DamBreak {
+  S tank_length = 0;       ///< inner length [m]
+  S tank_height = 0;       ///< inner height of the walls [m]
+  S column_length = 0;     ///< water column length from the upstream wall [m]
+  S column_height = 0;     ///< water column height [m]
+  S downstream_depth = 0;  ///< still water downstream of the column [m] (0: dry bed)
+  S gate_speed = 0;        ///< upward speed of the gate [m/s] (0: no gate, instantaneous release)
+  S rho = S(1000);         ///< water density [kg/m^3]
+
+  /// Refuses geometry that cannot be built; message names the quantity.
+  void validate(S l0) const {
+    auto fail = [](const std::string& what) { throw InvalidArgument("dam break: " + what); };
+    auto num = [](S v) {
+      std::ostringstream s;
+      s << v;
+      return s.str();
+    };
+    if (!(l0 > 0)) fail("spacing must be > 0 m");
+    if (!(tank_length > 0)) fail("tank length must be > 0 m, got " + num(tank_length));
+    if (!(tank_height > 0)) fail("tank height must be > 0 m, got " + num(tank_height));
+    if (!(column_length > 0)) fail("column length must be > 0 m, got " + num(column_length));
+    if (!(column_height > 0)) fail("column height must be > 0 m, got " + num(column_height));
+    if (!(downstream_depth >= 0)) fail("downstream depth must be >= 0 m, got " + num(downstream_depth));
+    if (!(gate_speed >= 0)) fail("gate speed must be >= 0 m/s, got " + num(gate_speed));
+    if (column_length > tank_length)
+      fail("the water column (" + num(column_length) + " m long) does not fit in the tank (" + num(tank_length) + " m)");
+    if (column_height > tank_height)
+      fail("the water column (" + num(column_height) + " m high) is taller than the tank walls (" + num(tank_height) + " m)");
+    if (downstream_depth >= column_height && downstream_depth > 0)
+      fail("downstream depth " + num(downstream_depth) + " m must be below the column height " + num(column_height) + " m");
+    if (column_length < 2 * l0 || column_height < 2 * l0)
+      fail("the water column must be at least 2 particle spacings in each direction (l0 = " + num(l0) + " m)");
+  }
+
+  [[nodiscard]] S expected_max_speed() const { return std::sqrt(S(2) * S(9.81) * column_height); }
+
+  /// Particles on the lattice of spacing l0 with `dummy_layers` behind one wall
+  /// layer. Column and downstream water are rounded to whole lattice cells.
+  [[nodiscard]] Particles<2, S> build(S l0, int dummy_layers) const {
+    validate(l0);
+    using V = Vec<2, S>;
+    auto snap = [&](S v) { return std::round(v / l0) * l0; };
+    Particles<2, S> p;
+    p.add(fill_box<2, S>(V(0, 0), V(snap(column_length), snap(column_height)), l0), Kind::Fluid);
+    if (downstream_depth > 0 && snap(tank_length) > snap(column_length))
+      p.add(fill_box<2, S>(V(snap(column_length), 0), V(snap(tank_length), snap(downstream_depth)), l0), Kind::Fluid);
+    const auto shell = tank<2, S>(V(0, 0), V(snap(tank_length), snap(tank_height)), l0, 1, dummy_layers, true);
+    p.add(shell.wall, Kind::Wall);
+    p.add(shell.dummy, Kind::Dummy);
+    return p;
+  }
+};
+
+}  // namespace mps::geometry

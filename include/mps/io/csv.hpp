@@ -1,0 +1,69 @@
+#pragma once
+// Probe tables as CSV: one header row (SI units in the column names, first
+// column t_s), then one row per sample, full precision. Rows are flushed as
+// they are written; the file keeps a ".part" suffix until close() so a
+// crashed run never leaves a file that looks complete.
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include "mps/core/error.hpp"
+
+namespace mps::io {
+
+class CsvWriter {
+ public:
+  CsvWriter(std::filesystem::path path, std::vector<std::string> columns)
+      : path_(std::move(path)), temp_(path_.string() + ".part"), columns_(std::move(columns)) {
+    if (columns_.empty()) throw InvalidArgument("CsvWriter: no columns");
+    out_.open(temp_, std::ios::out | std::ios::trunc);
+    if (!out_) throw InvalidArgument("cannot write file " + temp_.string() + ": check that the folder exists and is writable");
+    for (std::size_t c = 0; c < columns_.size(); ++c) out_ << (c ? "," : "") << columns_[c];
+    out_ << '\n';
+  }
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+  ~CsvWriter() {
+    try {
+      close();
+    } catch (...) {
+    }
+  }
+
+  [[nodiscard]] const std::vector<std::string>& columns() const noexcept { return columns_; }
+
+  void row(const std::vector<double>& values) {
+    if (values.size() != columns_.size())
+      throw InvalidArgument("CsvWriter: row has " + std::to_string(values.size()) + " values for " +
+                            std::to_string(columns_.size()) + " columns");
+    char buf[32];
+    for (std::size_t c = 0; c < values.size(); ++c) {
+      std::snprintf(buf, sizeof buf, "%.10g", values[c]);
+      out_ << (c ? "," : "") << buf;
+    }
+    out_ << '\n';
+    out_.flush();
+    ++rows_;
+  }
+
+  [[nodiscard]] std::size_t rows() const noexcept { return rows_; }
+
+  /// Completes the file: renames it from ".part" to its name.
+  void close() {
+    if (!out_.is_open()) return;
+    out_.close();
+    std::filesystem::rename(temp_, path_);
+  }
+
+ private:
+  std::filesystem::path path_, temp_;
+  std::vector<std::string> columns_;
+  std::ofstream out_;
+  std::size_t rows_ = 0;
+};
+
+}  // namespace mps::io

@@ -1,0 +1,42 @@
+"""Shared helpers of the validation scripts: read the project's CSV files
+(comment lines start with '#') and compute the error metrics of the report."""
+import csv
+import os
+
+import numpy as np
+
+DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data", "validation")
+
+
+def read_csv(path):
+    """Columns of a CSV file as numpy arrays, keyed by header name."""
+    with open(path) as f:
+        rows = [r for r in csv.reader(line for line in f if not line.startswith("#"))]
+    header, body = rows[0], rows[1:]
+    return {h: np.array([float(r[i]) for r in body]) for i, h in enumerate(header)}
+
+
+def data(name):
+    return read_csv(os.path.join(DATA, name))
+
+
+def mean_abs_rel_error(t_sim, y_sim, t_ref, y_ref):
+    """mean_k |y_sim(t_k) - y_ref,k| / |y_ref,k| with y_sim linearly interpolated."""
+    ys = np.interp(t_ref, t_sim, y_sim)
+    return float(np.mean(np.abs(ys - y_ref) / np.abs(y_ref)))
+
+
+def rms_error(t_sim, y_sim, t_ref, y_ref):
+    """sqrt(mean_k (y_sim(t_k) - y_ref,k)^2) with y_sim linearly interpolated."""
+    ys = np.interp(t_ref, t_sim, y_sim)
+    return float(np.sqrt(np.mean((ys - y_ref) ** 2)))
+
+
+def martin_moyce_errors(probes, n2):
+    """(error of Z over the table's T range, error of H over tau in [0.5, 3])."""
+    front = data("martin_moyce_1952_n2_%d_front.csv" % n2)
+    height = data("martin_moyce_1952_n2_%d_height.csv" % n2)
+    ez = mean_abs_rel_error(probes["T"], probes["Z"], front["T"], front["Z"])
+    sel = (height["tau"] >= 0.5) & (height["tau"] <= 3.0)
+    eh = mean_abs_rel_error(probes["tau"], probes["H"], height["tau"][sel], height["H"][sel])
+    return ez, eh
