@@ -13,8 +13,8 @@ int main(int argc, char** argv) {
   app::CommonOptions o{.out = "out/hydrostatic", .dx = 0.01, .end_time = 2.0};
   double width = 1.0, depth = 0.5;
   add_common_flags(cli, o);
-  cli.add_option("--width", width, "tank inner width [m]")->check(CLI::PositiveNumber)->capture_default_str();
-  cli.add_option("--depth", depth, "water depth H [m]")->check(CLI::PositiveNumber)->capture_default_str();
+  cli.add_option("--width", width, "tank inner width [m]")->check(app::positive("m"))->capture_default_str();
+  cli.add_option("--depth", depth, "water depth H [m]")->check(app::positive("m"))->capture_default_str();
   return app::guarded_main(cli, argc, argv, [&] {
     const int threads = app::set_threads(o.threads);
     const mps::geometry::DamBreak<double> tank{

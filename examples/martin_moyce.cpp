@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   cli.add_option("--n2", n2, "column height / width: 1 (square) or 2 (2a high)")
       ->check(CLI::IsMember({1, 2}))
       ->capture_default_str();
-  cli.add_option("--a", a, "column width a [m]")->check(CLI::PositiveNumber)->capture_default_str();
+  cli.add_option("--a", a, "column width a [m]")->check(app::positive("m"))->capture_default_str();
   cli.add_option("--tank-length", tank_length_over_a, "tank inner length / a [-]")
       ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();

@@ -6,7 +6,8 @@ add_executable(mps_tests
   test_kernels.cpp
   test_eos.cpp
   test_neighbors.cpp
-  test_operators.cpp)
+  test_operators.cpp
+  test_solver.cpp)
 target_link_libraries(mps_tests PRIVATE mps::mps Catch2::Catch2)
 mps_project_target(mps_tests)
 catch_discover_tests(mps_tests PROPERTIES LABELS unit)
@@ -23,3 +24,40 @@ add_test(NAME downstream_add_subdirectory
           -DMPS_BINARY_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${_ds}/add_subdirectory
           -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
 set_tests_properties(downstream_find_package downstream_add_subdirectory PROPERTIES LABELS package)
+
+# Tests that run the examples and read their output with Debian's Python
+# (meshio, numpy): a real VTK reader, the CLI's bad-input messages, and the
+# Martin & Moyce case.
+if(EXISTS /usr/bin/python3 AND NOT DEFINED Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(_val ${CMAKE_CURRENT_SOURCE_DIR}/validation)
+set(_out ${CMAKE_CURRENT_BINARY_DIR}/runs)
+
+add_test(NAME hydrostatic_vtu_run
+  COMMAND hydrostatic --out ${_out}/hydrostatic_vtu --dx 0.05 --depth 0.5 --end-time 0.05 --vtu-every 0.02)
+add_test(NAME hydrostatic_vtu_read COMMAND ${Python3_EXECUTABLE} ${_val}/check_vtu.py ${_out}/hydrostatic_vtu)
+set_tests_properties(hydrostatic_vtu_run PROPERTIES FIXTURES_SETUP hydro_vtu LABELS io)
+set_tests_properties(hydrostatic_vtu_read PROPERTIES FIXTURES_REQUIRED hydro_vtu LABELS io)
+
+foreach(example hydrostatic martin_moyce)
+  add_test(NAME ${example}_bad_input
+    COMMAND ${Python3_EXECUTABLE} ${_val}/check_bad_input.py $<TARGET_FILE:${example}> ${_out}/${example}_bad_input)
+  set_tests_properties(${example}_bad_input PROPERTIES LABELS cli)
+endforeach()
+
+add_test(NAME martin_moyce_quick_run
+  COMMAND martin_moyce --out ${_out}/mm_quick --n2 2 --dx 0.005715 --end-time 0.1)
+add_test(NAME martin_moyce_quick_check COMMAND ${Python3_EXECUTABLE} ${_val}/check_martin_moyce.py quick ${_out}/mm_quick)
+set_tests_properties(martin_moyce_quick_run PROPERTIES FIXTURES_SETUP mm_quick LABELS case)
+set_tests_properties(martin_moyce_quick_check PROPERTIES FIXTURES_REQUIRED mm_quick LABELS case)
+
+# Validation (label `validation`, not in the default run): a/20 against the
+# tables; the bound 0.12 is the issue's acceptance limit.
+add_test(NAME martin_moyce_n2_2_a20_run
+  COMMAND martin_moyce --out ${_out}/mm_n2_2_a20 --n2 2 --dx 0.0028575 --end-time 0.3)
+add_test(NAME martin_moyce_n2_2_a20_check
+  COMMAND ${Python3_EXECUTABLE} ${_val}/check_martin_moyce.py validate ${_out}/mm_n2_2_a20 2 0.12)
+set_tests_properties(martin_moyce_n2_2_a20_run PROPERTIES FIXTURES_SETUP mm_a20 LABELS validation)
+set_tests_properties(martin_moyce_n2_2_a20_check PROPERTIES FIXTURES_REQUIRED mm_a20 LABELS validation)

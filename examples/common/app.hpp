@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -53,20 +54,43 @@ void apply(const CommonOptions& o, mps::solver::Parameters<D>& p) {
   p.clamp_negative_pressure = !o.keep_negative_pressure;
 }
 
+/// A number check with a readable message: "must be a number in (0, inf) m, got 'abc'".
+inline CLI::Validator number(double lo, bool lo_open, const std::string& unit) {
+  return CLI::Validator(
+      [=](std::string& s) -> std::string {
+        const std::string range = std::string(lo_open ? "(" : "[") + CLI::detail::to_string(lo) + ", inf)" +
+                                  (unit.empty() ? "" : " " + unit);
+        double v = 0;
+        std::size_t used = 0;
+        try {
+          v = std::stod(s, &used);
+        } catch (...) {
+          used = 0;
+        }
+        if (used != s.size() || s.empty() || !std::isfinite(v))
+          return "must be a number in " + range + ", got '" + s + "'";
+        if (lo_open ? !(v > lo) : !(v >= lo)) return "must be in " + range + ", got " + s;
+        return {};
+      },
+      std::string(lo_open ? "> " : ">= ") + CLI::detail::to_string(lo));
+}
+inline CLI::Validator positive(const std::string& unit) { return number(0, true, unit); }
+inline CLI::Validator non_negative(const std::string& unit) { return number(0, false, unit); }
+
 inline void add_common_flags(CLI::App& cli, CommonOptions& o) {
   cli.add_option("--out", o.out, "output folder (created if missing)")->capture_default_str();
-  cli.add_option("--dx", o.dx, "particle spacing l0 [m]")->check(CLI::PositiveNumber)->capture_default_str();
+  cli.add_option("--dx", o.dx, "particle spacing l0 [m]")->check(positive("m"))->capture_default_str();
   cli.add_option("--end-time", o.end_time, "simulated time to reach [s]")
-      ->check(CLI::PositiveNumber)
+      ->check(positive("s"))
       ->capture_default_str();
   cli.add_option("--c0", o.c0, "artificial speed of sound [m/s] (0: 10 x the case's expected maximum speed)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative("m/s"))
       ->capture_default_str();
   cli.add_option("--vtu-every", o.vtu_every, "interval between VTU frames [s] (0: no frames)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative("s"))
       ->capture_default_str();
-  cli.add_option("--probe-every", o.probe_every, "interval between probes.csv rows [s]")
-      ->check(CLI::NonNegativeNumber)
+  cli.add_option("--probe-every", o.probe_every, "interval between probes.csv rows [s] (0: the case's default)")
+      ->check(non_negative("s"))
       ->capture_default_str();
   cli.add_option("--re", o.re_over_l0, "kernel effective radius re / l0 [-]")->capture_default_str();
   cli.add_option("--courant", o.courant, "Courant number C in dt = C l0 / c0 [-], in (0, 1]")->capture_default_str();
@@ -78,7 +102,7 @@ inline void add_common_flags(CLI::App& cli, CommonOptions& o) {
   cli.add_flag("--keep-negative-pressure", o.keep_negative_pressure,
                "keep fluid pressures below zero instead of clamping them to 0");
   cli.add_option("--threads", o.threads, "OpenMP threads (0: all available)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative(""))
       ->capture_default_str();
 }
 

@@ -1,0 +1,248 @@
+// The composed WC-MPS solver: still water, composition, parameter validation
+// and the run-time stops (SPEC sec. 4-5).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <set>
+
+#include "mps/mps.hpp"
+
+namespace {
+
+using Params = mps::solver::Parameters<2>;
+
+// A tank holding a column of water; the same description as the examples.
+mps::geometry::DamBreak<double> column(double length, double height, double tank_length) {
+  return {.tank_length = tank_length, .tank_height = 1.2 * height, .column_length = length, .column_height = height};
+}
+
+Params params_for(const mps::geometry::DamBreak<double>& d, double l0) {
+  Params p;
+  p.spacing = l0;
+  p.expected_max_speed = d.expected_max_speed();
+  p.sound_speed = 10 * p.expected_max_speed;
+  return p;
+}
+
+template <class Model = mps::model<2>>
+mps::Solver<Model> make(const mps::geometry::DamBreak<double>& d, double l0, Params p) {
+  const int dummies = Model::boundary::dummy_layers(p.re_over_l0 * l0, l0);
+  return mps::Solver<Model>(d.build(l0, dummies), p);
+}
+
+double mean_fluid_speed(const mps::Particles<2>& P) {
+  double s = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == mps::Kind::Fluid) {
+      s += P.u.col(Eigen::Index(i)).norm();
+      ++n;
+    }
+  return s / double(n);
+}
+
+}  // namespace
+
+TEST_CASE("hydrostatic tank comes to rest with the hydrostatic bed pressure", "[solver][physics]") {
+  // 1 m x 0.5 m of water at l0 = 0.02 m (coarse; the example's finer runs are in
+  // the closing note). Acceptance (issue): after 1 s the mean fluid speed is
+  // below 1 % of sqrt(g H); no fluid particle outside the tank; the bed-row
+  // pressure within 5 % of rho g H. The bed pressure carries the column's slow
+  // breathing oscillation (period ~0.3 s, +-10 %), so it is averaged over
+  // t in [0.5, 1] s, which spans more than one period.
+  const double H = 0.5, W = 1.0, l0 = 0.02, g = 9.81, rho = 1000;
+  const auto d = column(W, H, W);
+  auto sim = make(d, l0, params_for(d, l0));
+  const std::size_t fluid0 = sim.particles().count(mps::Kind::Fluid);
+  double p_sum = 0;
+  long p_n = 0;
+  sim.every(0.01, [&](const auto& s) {
+    if (s.time() < 0.5) return;
+    const auto& P = s.particles();
+    double sum = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] == mps::Kind::Fluid && P.x(1, Eigen::Index(i)) < l0) {
+        sum += P.p[Eigen::Index(i)];
+        ++n;
+      }
+    p_sum += sum / n;
+    ++p_n;
+  });
+  sim.run_until(1.0);
+  const auto& P = sim.particles();
+  CHECK(P.count(mps::Kind::Fluid) == fluid0);
+  const double speed = mean_fluid_speed(P);
+  INFO("mean speed " << speed << " m/s, limit " << 0.01 * std::sqrt(g * H));
+  CHECK(speed < 0.01 * std::sqrt(g * H));
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != mps::Kind::Fluid) continue;
+    const auto x = P.x.col(Eigen::Index(i));
+    CHECK((x[0] > 0 && x[0] < W && x[1] > 0 && x[1] < 1.2 * H));
+  }
+  const double p_bed = p_sum / double(p_n);
+  INFO("time-averaged bed pressure " << p_bed << " Pa vs rho g H = " << rho * g * H << " Pa");
+  CHECK(std::abs(p_bed - rho * g * H) < 0.05 * rho * g * H);
+}
+
+namespace {
+struct KoshizukaModel : mps::model<2> {
+  using kernel = mps::kernels::Koshizuka<double>;
+};
+struct LinearEosNoTurbulence : mps::model<2> {
+  using eos = mps::eos::Linear<double>;
+  using turbulence = mps::turbulence::None;
+};
+}  // namespace
+
+TEMPLATE_TEST_CASE("composition: swapped components compile and run a short dam break", "[solver][composition]",
+                   mps::model<2>, KoshizukaModel, LinearEosNoTurbulence) {
+  const auto d = column(0.1, 0.2, 0.4);
+  const double l0 = 0.01;
+  auto sim = make<TestType>(d, l0, params_for(d, l0));
+  const auto fluid0 = sim.particles().count(mps::Kind::Fluid);
+  const double front0 = mps::probes::surge_front(sim.particles(), l0);
+  sim.run_until(0.1);
+  CHECK(sim.particles().count(mps::Kind::Fluid) == fluid0);
+  CHECK(sim.steps() > 10);
+  // The column collapses: the front has moved downstream.
+  CHECK(mps::probes::surge_front(sim.particles(), l0) > front0 + 2 * l0);
+}
+
+TEST_CASE("parameters are validated once with messages naming them", "[solver][validation]") {
+  const auto d = column(0.1, 0.1, 0.2);
+  const double l0 = 0.01;
+  auto expect = [&](auto change, const std::string& words) {
+    Params p = params_for(d, l0);
+    change(p);
+    CHECK_THROWS_WITH(make(d, l0, p), Catch::Contains(words));
+  };
+  expect([](Params& p) { p.spacing = -0.01; }, "spacing (l0) [m] = -0.01 is outside the allowed range (0, inf)");
+  expect([](Params& p) { p.spacing = 0; }, "spacing (l0)");
+  expect([](Params& p) { p.re_over_l0 = 1.0; }, "re/l0 = 1 is outside the allowed range (1, inf)");
+  expect([](Params& p) { p.beta = 0; }, "beta) = 0 is outside the allowed range (0, 1]");
+  expect([](Params& p) { p.beta = 1.2; }, "beta) = 1.2");
+  expect([](Params& p) { p.courant = 0; }, "Courant number (C) = 0 is outside the allowed range (0, 1]");
+  expect([](Params& p) { p.courant = 1.5; }, "Courant number (C) = 1.5");
+  expect([](Params& p) { p.sound_speed = -1; }, "sound speed (c0) [m/s] = -1");
+  CHECK_THROWS_WITH(mps::Solver<mps::model<2>>(mps::Particles<2>{}, params_for(d, l0)),
+                    Catch::Contains("fluid set is empty"));
+  // c0 below 10 u_max is allowed but warned, naming both numbers.
+  Params slow = params_for(d, l0);
+  slow.sound_speed = 5;
+  auto sim = make(d, l0, slow);
+  REQUIRE(sim.warnings().size() == 1);
+  CHECK_THAT(sim.warnings()[0], Catch::Contains("c0 = 5 m/s") && Catch::Contains("1.40071") &&
+                                    Catch::Contains("14.0071 m/s"));
+}
+
+TEST_CASE("run-time stops name the step, the time and the particle id", "[solver][validation]") {
+  const auto d = column(0.1, 0.1, 0.2);
+  const double l0 = 0.01;
+  SECTION("a particle leaving the domain") {
+    Params p = params_for(d, l0);
+    p.domain_lo = mps::Vec<2>(-0.05, -0.05);
+    p.domain_hi = mps::Vec<2>(0.25, 0.125);  // lid just above the water
+    auto parts = d.build(l0, 3);
+    parts.u.col(95) = mps::Vec<2>(0, 3.0);  // a surface particle thrown upwards
+    mps::Solver<mps::model<2>> sim(std::move(parts), p);
+    CHECK_THROWS_WITH(sim.run_until(0.2), Catch::Contains("left the domain") && Catch::Contains("particle id 95") &&
+                                              Catch::Contains("step "));
+  }
+  SECTION("a non-finite value") {
+    auto parts = d.build(l0, 3);
+    parts.u(0, 7) = std::numeric_limits<double>::quiet_NaN();
+    // Found when the solver is built, before any step.
+    CHECK_THROWS_WITH((mps::Solver<mps::model<2>>(std::move(parts), params_for(d, l0))),
+                      Catch::Contains("non-finite value at step 0") && Catch::Contains("particle id 7"));
+  }
+  SECTION("a collapsing time step") {
+    Params p = params_for(d, l0);
+    p.domain_lo = mps::Vec<2>(-10, -10);
+    p.domain_hi = mps::Vec<2>(10, 10);
+    auto parts = d.build(l0, 3);
+    parts.u.col(3) = mps::Vec<2>(1e9, 0);  // 1e-6 x CFL needs |u| > 1e6 c0... far beyond
+    mps::Solver<mps::model<2>> sim(std::move(parts), p);
+    CHECK_THROWS_WITH(sim.step(), Catch::Contains("time step collapsed") && Catch::Contains("particle id 3"));
+  }
+}
+
+TEST_CASE("reordering by cell applies one permutation to every field", "[solver][particles]") {
+  mps::Particles<2> P;
+  P.add({mps::Vec<2>(0, 0), mps::Vec<2>(1, 0), mps::Vec<2>(2, 0)}, mps::Kind::Fluid);
+  P.add({mps::Vec<2>(3, 0)}, mps::Kind::Wall, 1);
+  for (Eigen::Index i = 0; i < 4; ++i) {
+    P.u.col(i) = mps::Vec<2>(10.0 * double(i), 0);
+    P.p[i] = 100.0 * double(i);
+  }
+  P.permute({3, 1, 0, 2});
+  CHECK(P.id == std::vector<std::int64_t>{3, 1, 0, 2});
+  for (Eigen::Index i = 0; i < 4; ++i) {
+    const auto id = double(P.id[std::size_t(i)]);
+    CHECK(P.x(0, i) == id);
+    CHECK(P.u(0, i) == 10 * id);
+    CHECK(P.p[i] == 100 * id);
+  }
+  CHECK(P.kind[0] == mps::Kind::Wall);
+  CHECK(P.motion[0] == 1);
+  CHECK_THROWS_AS(P.permute({0, 1}), mps::InvalidArgument);
+
+  // In a run that reorders often, ids stay a permutation of the originals.
+  const auto d = column(0.1, 0.1, 0.2);
+  Params p = params_for(d, 0.01);
+  p.reorder_every = 1;
+  auto sim = make(d, 0.01, p);
+  sim.run_until(0.02);
+  CHECK(sim.state().reorders > 1);
+  std::set<std::int64_t> ids(sim.particles().id.begin(), sim.particles().id.end());
+  CHECK(ids.size() == sim.particles().size());
+  CHECK(*ids.rbegin() == std::int64_t(sim.particles().size()) - 1);
+}
+
+TEST_CASE("a moving wall follows its prescribed velocity", "[solver][boundary]") {
+  const auto d = column(0.1, 0.1, 0.3);
+  const double l0 = 0.01;
+  auto parts = d.build(l0, 3);
+  // A plate of wall particles at x = 0.2 m, lifted at 1.5 m/s from t = 0.
+  std::vector<mps::Vec<2>> plate;
+  for (int k = 0; k < 5; ++k) plate.push_back(mps::Vec<2>(0.2, (k + 0.5) * l0));
+  parts.add(plate, mps::Kind::Wall, 1);
+  Params p = params_for(d, l0);
+  p.domain_lo = mps::Vec<2>(-0.1, -0.1);
+  p.domain_hi = mps::Vec<2>(0.5, 1.0);
+  mps::boundary::MovingWall<2> gate{.velocity = mps::Vec<2>(0, 1.5), .start = 0, .stop = 0.05};
+  mps::Solver<mps::model<2>> sim(std::move(parts), p, {gate});
+  sim.run_until(0.08);
+  const auto& P = sim.particles();
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.motion[i] == 1) {
+      const double y0 = (double(P.id[i] - (std::int64_t(P.size()) - 5)) + 0.5) * l0;
+      // moved for 0.05 s (to within one step), then stopped
+      CHECK(P.x(1, Eigen::Index(i)) - y0 == Approx(1.5 * 0.05).margin(1.5 * sim.dt() * 1.01));
+      CHECK(P.x(0, Eigen::Index(i)) == 0.2);
+    }
+  auto orphan = d.build(l0, 3);
+  orphan.add(plate, mps::Kind::Wall, 1);
+  CHECK_THROWS_WITH(mps::Solver<mps::model<2>>(std::move(orphan), p), Catch::Contains("follows moving wall 1"));
+}
+
+TEST_CASE("geometry: blocks and tanks on the lattice", "[geometry]") {
+  const auto block = mps::geometry::fill_box<2, double>(mps::Vec<2>(0, 0), mps::Vec<2>(0.1, 0.2), 0.01);
+  CHECK(block.size() == 200);
+  CHECK(block.front().x() == Approx(0.005));
+  CHECK_THROWS_WITH((mps::geometry::fill_box<2, double>(mps::Vec<2>(0, 0), mps::Vec<2>(0.105, 0.2), 0.01)),
+                    Catch::Contains("not a positive whole number"));
+  // Tank 0.1 x 0.1 inner, open top, 1 wall + 3 dummy layers.
+  const auto t = mps::geometry::tank<2, double>(mps::Vec<2>(0, 0), mps::Vec<2>(0.1, 0.1), 0.01, 1, 3, true);
+  // wall: bed row (10 + 2 corners) + two side columns of 10
+  CHECK(t.wall.size() == 12 + 20);
+  // all layers: (10 + 8) x (10 + 4) minus the 10 x 10 interior
+  CHECK(t.wall.size() + t.dummy.size() == 18 * 14 - 100);
+  CHECK(mps::boundary::WallAndDummy::dummy_layers(2.1, 1.0) == 3);
+  CHECK(mps::boundary::WallAndDummy::dummy_layers(3.1, 1.0) == 3);
+  CHECK(mps::boundary::WallAndDummy::dummy_layers(4.0, 1.0) == 3);
+  CHECK(mps::boundary::WallAndDummy::dummy_layers(4.5, 1.0) == 4);
+  // A tank too small for its column is refused before anything is built.
+  auto bad = column(0.3, 0.1, 0.2);
+  CHECK_THROWS_WITH(bad.build(0.01, 3), Catch::Contains("does not fit in the tank"));
+}
