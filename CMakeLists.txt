@@ -56,6 +56,11 @@ function(mps_project_target target)
     string(REPLACE ";" "," _san "${MPS_SANITIZERS}")
     target_compile_options(${target} PRIVATE -fsanitize=${_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
     target_link_options(${target} PRIVATE -fsanitize=${_san})
+    # GCC 12 reports false maybe-uninitialized warnings inside libstdc++
+    # (std::regex, pulled in by Catch2) when sanitizers instrument the code.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
   endif()
 endfunction()
 

@@ -43,5 +43,6 @@
 #include "mps/io/progress.hpp"
 #include "mps/io/vtu.hpp"
 
+#include "mps/probes/mean_pressure.hpp"
 #include "mps/probes/surge_front.hpp"
 #include "mps/probes/water_level.hpp"

@@ -8,10 +8,13 @@
 //    from the equation of state, clamped at zero so that a wall never pulls
 //    fluid towards it (Shakibaeinia & Jin 2010).
 //  - Dummy particles complete the number density and the viscous Laplacian
-//    (they carry the wall's velocity, so the wall is no-slip), but carry no
-//    pressure and are left out of the pressure gradient and of the minimum
-//    pressure p_hat. With re ~ 2-3 l0 they lie >= 2 l0 from the fluid, where the
-//    kernel weight is small.
+//    (they carry the wall's velocity, so the wall is no-slip). They get no
+//    pressure from the EOS (their own support is incomplete); instead each
+//    takes the mean pressure of the wall particles within re, and with that
+//    pressure they enter the pressure gradient and p_hat. Without it a fluid
+//    particle that is driven past the wall layer in a violent impact meets no
+//    repulsion and leaves through the wall (seen at l0 = 0.04 m in the Zhou
+//    case).
 //  - Moving walls: each moving group has a prescribed velocity, switched on
 //    for start <= t < stop (the lifted gate of the wet-bed case), and its
 //    particles are advanced kinematically (SPEC sec. 4.5).
@@ -50,7 +53,10 @@ struct WallAndDummy {
 
   /// Whether a particle of kind k takes part in the pressure gradient (as
   /// neighbour and in the minimum p_hat).
-  [[nodiscard]] static constexpr bool in_pressure_gradient(Kind k) noexcept { return k != Kind::Dummy; }
+  [[nodiscard]] static constexpr bool in_pressure_gradient(Kind) noexcept { return true; }
+
+  /// Whether dummy particles take the mean pressure of the wall particles around them.
+  static constexpr bool dummy_pressure_from_walls = true;
 
   /// Whether a particle of kind k gets a pressure from the equation of state.
   [[nodiscard]] static constexpr bool has_pressure(Kind k) noexcept { return k != Kind::Dummy; }

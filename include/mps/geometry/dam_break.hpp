@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "mps/boundary/wall_and_dummy.hpp"
@@ -25,6 +26,9 @@ struct DamBreak {
   S downstream_depth = 0;  ///< still water downstream of the column [m] (0: dry bed)
   S gate_speed = 0;        ///< upward speed of the gate [m/s] (0: no gate, instantaneous release)
   S rho = S(1000);         ///< water density [kg/m^3]
+  int gate_layers = 2;     ///< thickness of the gate plate in wall layers
+
+  [[nodiscard]] bool has_gate() const noexcept { return gate_speed > 0; }
 
   /// Refuses geometry that cannot be built; message names the quantity.
   void validate(S l0) const {
@@ -47,6 +51,9 @@ struct DamBreak {
       fail("the water column (" + num(column_height) + " m high) is taller than the tank walls (" + num(tank_height) + " m)");
     if (downstream_depth >= column_height && downstream_depth > 0)
       fail("downstream depth " + num(downstream_depth) + " m must be below the column height " + num(column_height) + " m");
+    if (has_gate() && column_length + gate_layers * l0 >= tank_length)
+      fail("the gate (" + num(gate_layers * l0) + " m thick) leaves no downstream reach in a tank " + num(tank_length) +
+           " m long");
     if (column_length < 2 * l0 || column_height < 2 * l0)
       fail("the water column must be at least 2 particle spacings in each direction (l0 = " + num(l0) + " m)");
   }
@@ -60,13 +67,30 @@ struct DamBreak {
     using V = Vec<2, S>;
     auto snap = [&](S v) { return std::round(v / l0) * l0; };
     Particles<2, S> p;
+    const S gate_end = snap(column_length) + (has_gate() ? S(gate_layers) * l0 : S(0));
     p.add(fill_box<2, S>(V(0, 0), V(snap(column_length), snap(column_height)), l0), Kind::Fluid);
-    if (downstream_depth > 0 && snap(tank_length) > snap(column_length))
-      p.add(fill_box<2, S>(V(snap(column_length), 0), V(snap(tank_length), snap(downstream_depth)), l0), Kind::Fluid);
+    if (downstream_depth > 0 && snap(tank_length) > gate_end)
+      p.add(fill_box<2, S>(V(gate_end, 0), V(snap(tank_length), snap(downstream_depth)), l0), Kind::Fluid);
     const auto shell = tank<2, S>(V(0, 0), V(snap(tank_length), snap(tank_height)), l0, 1, dummy_layers, true);
     p.add(shell.wall, Kind::Wall);
     p.add(shell.dummy, Kind::Dummy);
+    if (has_gate())  // a plate of wall particles as tall as the tank, moving wall 1
+      p.add(fill_box<2, S>(V(snap(column_length), 0), V(gate_end, snap(tank_height)), l0), Kind::Wall, 1);
     return p;
+  }
+
+  /// The gate's motion: upwards at gate_speed until its lower edge has risen
+  /// by the tank height (then it stops, clear of the water).
+  [[nodiscard]] std::vector<boundary::MovingWall<2, S>> moving_walls() const {
+    if (!has_gate()) return {};
+    return {boundary::MovingWall<2, S>{.velocity = Vec<2, S>(0, gate_speed), .start = 0, .stop = tank_height / gate_speed}};
+  }
+
+  /// The box particles must stay in: the tank and its walls, with the tank
+  /// height twice more above (splashes, the lifted gate).
+  [[nodiscard]] std::pair<Vec<2, S>, Vec<2, S>> domain(S l0, int dummy_layers) const {
+    const S margin = S(1 + dummy_layers) * l0;
+    return {Vec<2, S>(-margin, -margin), Vec<2, S>(tank_length + margin, 3 * tank_height)};
   }
 };
 

@@ -7,6 +7,8 @@
 //               p  = EOS(n*/n0); p = 0 if n* < beta n0         (eq. 20, 22)
 //  correction   u' = -(dt/rho) <grad p>   (minimum-pressure form, Koshizuka et al. 1998)
 //               u = u* + u',  r = r* + dt u'                   (SPEC sec. 4.3.3)
+//  collision    particles closer than a fraction of l0 lose their approach
+//               velocity (Koshizuka et al. 1998), a guard against wall penetration
 //
 // Choices where SPEC marks a gap: the spatially varying viscosity enters as
 // nu_i <lap u>_i with nu_i = nu + nu_t,i over all neighbours (walls are
@@ -106,6 +108,22 @@ struct WcMps {
       P.p[i] = p;
     }
 
+    if constexpr (B::dummy_pressure_from_walls) {
+#pragma omp parallel for schedule(static)
+      for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (kind[static_cast<std::size_t>(i)] != Kind::Dummy) continue;
+        const Vec<D, S> xi = P.x.col(i);
+        S sum = 0;
+        int count = 0;
+        for (const Index j : s.list[static_cast<std::size_t>(i)])
+          if (kind[j] == Kind::Wall && (P.x.col(j) - xi).squaredNorm() < re2) {
+            sum += P.p[j];
+            ++count;
+          }
+        P.p[i] = count ? sum / S(count) : S(0);
+      }
+    }
+
     // --- correction by the pressure gradient (minimum-pressure form) -------
     const S grad_scale = -dt / s.eos.density() * S(D) / n0;
 #pragma omp parallel for schedule(static)
@@ -131,6 +149,34 @@ struct WcMps {
       if (kind[static_cast<std::size_t>(i)] != Kind::Fluid) continue;
       P.u.col(i) += s.work.col(i);
       P.x.col(i) += dt * s.work.col(i);
+    }
+
+    // --- collision guard (Koshizuka et al. 1998) ---------------------------
+    const S col = s.params.collision_over_l0 * l0;
+    if (col > 0) {
+      const S col2 = col * col, e = s.params.restitution;
+#pragma omp parallel for schedule(static)
+      for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (kind[static_cast<std::size_t>(i)] != Kind::Fluid) continue;
+        const Vec<D, S> xi = P.x.col(i), ui = P.u.col(i);
+        Vec<D, S> du = Vec<D, S>::Zero();
+        for (const Index j : s.list[static_cast<std::size_t>(i)]) {
+          const Vec<D, S> rij = P.x.col(j) - xi;
+          const S r2 = rij.squaredNorm();
+          if (r2 >= col2 || r2 == S(0)) continue;
+          const S approach = (P.u.col(j) - ui).dot(rij) / r2;  // < 0 when closing in
+          if (approach >= 0) continue;
+          const S share = kind[j] == Kind::Fluid ? S(0.5) : S(1);  // a wall takes no impulse
+          du += (share * (S(1) + e) * approach) * rij;
+        }
+        s.work.col(i) = du;
+      }
+#pragma omp parallel for schedule(static)
+      for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (kind[static_cast<std::size_t>(i)] != Kind::Fluid) continue;
+        P.u.col(i) += s.work.col(i);
+        P.x.col(i) += dt * s.work.col(i);
+      }
     }
 
     s.time += dt;

@@ -37,6 +37,14 @@ struct Parameters {
   Vec<D, S> gravity = default_gravity();  ///< [m/s^2]; the last axis is vertical
   Vec<D, S> domain_lo = Vec<D, S>::Constant(unset);  ///< box the particles must stay in [m]
   Vec<D, S> domain_hi = Vec<D, S>::Constant(unset);  ///< (unset: particles' bounding box + its height above)
+  /// Collision guard (Koshizuka et al. 1998; Lee et al. 2011): a fluid particle
+  /// approaching another particle closer than collision_over_l0 * l0 loses the
+  /// approaching part of the relative normal velocity, with restitution
+  /// coefficient `restitution`. Rarely active in the bulk (|r| ~ l0); it keeps a
+  /// fast particle from squeezing between the wall particles of one layer in a
+  /// violent impact. 0 switches it off.
+  S collision_over_l0 = S(0.6);
+  S restitution = S(0.2);      ///< [0, 1]
   S skin_over_l0 = S(0.4);     ///< Verlet skin of the neighbour list / l0 (0: rebuild every use)
   int reorder_every = 200;     ///< reorder particles by cell every this many list rebuilds (0: never)
   bool clamp_negative_pressure = true;  ///< fluid p < 0 set to 0 (tensile-instability guard)
@@ -75,6 +83,8 @@ struct Parameters {
     if (!(smagorinsky >= 0 && smagorinsky <= 1)) fail("Smagorinsky constant (Cs)", smagorinsky, "[0, 1]");
     if (!(artificial_viscosity >= 0 && artificial_viscosity <= 1))
       fail("artificial viscosity (alpha)", artificial_viscosity, "[0, 1]");
+    if (!(collision_over_l0 >= 0 && collision_over_l0 < 1)) fail("collision distance / l0", collision_over_l0, "[0, 1)");
+    if (!(restitution >= 0 && restitution <= 1)) fail("restitution coefficient", restitution, "[0, 1]");
     if (!(skin_over_l0 >= 0 && skin_over_l0 <= 2)) fail("skin/l0", skin_over_l0, "[0, 2]");
     if (reorder_every < 0) fail("reorder_every", S(reorder_every), "[0, inf)");
     if (!(viscous_number > 0 && viscous_number <= S(0.5))) fail("viscous number", viscous_number, "(0, 0.5]");

@@ -1,0 +1,184 @@
+#pragma once
+// One dam-break description shared by the paper's cases and the general
+// `dam_break` executable: the geometry (mps::geometry::DamBreak), gauges,
+// pressure sensors on the downstream wall, and profile outputs.
+//
+// probes.csv: t_s, front_m (optional), one column per gauge [m], one per
+// pressure sensor [Pa].
+//  - front: dry bed, the surge front (mps::probes::surge_front); wet bed, the
+//    bore: the largest x whose water level exceeds h1 + max(3 l0, (h0 - h1)/4),
+//    a height between the still water h1 and every Stoker plateau h_m.
+//  - gauge: free-surface elevation in the strip |x - x_g| < l0 (two particle
+//    columns), mps::probes::water_level.
+//  - pressure sensor: mean pressure of the downstream wall's first-layer
+//    particles whose centres lie on the sensor face, |y - y_c| <= D/2.
+// profiles.csv (when profile times are set): t_s, x_m, eta_m, the water level
+// in strips of width 2 l0 along the tank.
+// velocity_profiles.csv (when stations are set): t_s, x_m, y_m, u_m_s, v_m_s,
+// particles — the mean velocity of the fluid in cells of 2 l0 x l0.
+
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/app.hpp"
+
+namespace app {
+
+struct DamBreakCase {
+  mps::geometry::DamBreak<double> dam;
+  std::vector<double> gauges;               ///< x [m] from the upstream wall's inner face
+  std::vector<std::string> gauge_names;     ///< column names; default gauge<k>_m
+  std::vector<double> sensors;              ///< sensor centre heights [m] on the downstream wall
+  std::vector<std::string> sensor_names;    ///< column names; default pressure<k>_Pa
+  double sensor_diameter = 0.09;            ///< [m]
+  bool front = true;                        ///< write front_m
+  double profile_every = 0;                 ///< free-surface profiles every this [s] (0: none)
+  std::vector<double> profile_times;        ///< and/or at these times [s]
+  std::vector<double> velocity_stations;    ///< x [m] of vertical velocity profiles
+  std::vector<double> velocity_times;       ///< [s]
+  double default_probe_every = 0.002;       ///< [s]
+};
+
+/// The general executable's flags: the description from the command line.
+inline void add_dam_break_flags(CLI::App& cli, DamBreakCase& c) {
+  auto& d = c.dam;
+  cli.add_option("--tank-length", d.tank_length, "tank inner length [m]")->check(positive("m"))->capture_default_str();
+  cli.add_option("--tank-height", d.tank_height, "tank wall height above the bed [m]")
+      ->check(positive("m"))
+      ->capture_default_str();
+  cli.add_option("--column-length", d.column_length, "water column length from the upstream wall [m]")
+      ->check(positive("m"))
+      ->capture_default_str();
+  cli.add_option("--column-height", d.column_height, "water column height [m]")
+      ->check(positive("m"))
+      ->capture_default_str();
+  cli.add_option("--downstream-depth", d.downstream_depth, "still water depth downstream of the column [m]")
+      ->check(non_negative("m"))
+      ->capture_default_str();
+  cli.add_option("--gate-speed", d.gate_speed, "upward gate speed [m/s] (0: no gate, instantaneous release)")
+      ->check(non_negative("m/s"))
+      ->capture_default_str();
+  cli.add_option("--gauge", c.gauges, "water-level gauge at x [m] from the upstream wall's inner face (repeatable)")
+      ->check(non_negative("m"));
+  cli.add_option("--pressure-sensor", c.sensors, "pressure sensor centre height y [m] on the downstream wall (repeatable)")
+      ->check(non_negative("m"));
+  cli.add_option("--sensor-diameter", c.sensor_diameter, "pressure sensor diameter [m]")
+      ->check(positive("m"))
+      ->capture_default_str();
+  cli.add_option("--profile-every", c.profile_every, "free-surface profile interval [s] (0: none)")
+      ->check(non_negative("s"))
+      ->capture_default_str();
+}
+
+inline int run_dam_break(const std::string& name, const DamBreakCase& c, const CommonOptions& o) {
+  const int threads = set_threads(o.threads);
+  const auto& dam = c.dam;
+  for (double g : c.gauges)
+    if (g > dam.tank_length)
+      throw mps::InvalidArgument("--gauge: x = " + std::to_string(g) + " m is beyond the tank (0 to " +
+                                 std::to_string(dam.tank_length) + " m)");
+  for (double y : c.sensors)
+    if (y > dam.tank_height)
+      throw mps::InvalidArgument("--pressure-sensor: y = " + std::to_string(y) + " m is above the tank walls (" +
+                                 std::to_string(dam.tank_height) + " m)");
+  mps::solver::Parameters<2> prm;
+  apply(o, prm);
+  prm.expected_max_speed = dam.expected_max_speed();
+  prm.sound_speed = o.c0 > 0 ? o.c0 : 10 * prm.expected_max_speed;
+  const int dummies = mps::boundary::WallAndDummy::dummy_layers(prm.re_over_l0 * o.dx, o.dx);
+  std::tie(prm.domain_lo, prm.domain_hi) = dam.domain(o.dx, dummies);
+  auto particles = dam.build(o.dx, dummies);  // validates the geometry
+  const auto out = prepare_output(o.out);
+  mps::Solver<mps::model<2>> sim(std::move(particles), prm, dam.moving_walls());
+  using Sim = decltype(sim);
+  const double l0 = o.dx;
+
+  std::vector<std::string> cols{"t_s"};
+  if (c.front) cols.push_back("front_m");
+  for (std::size_t k = 0; k < c.gauges.size(); ++k)
+    cols.push_back(k < c.gauge_names.size() ? c.gauge_names[k] : "gauge" + std::to_string(k + 1) + "_m");
+  for (std::size_t k = 0; k < c.sensors.size(); ++k)
+    cols.push_back(k < c.sensor_names.size() ? c.sensor_names[k] : "pressure" + std::to_string(k + 1) + "_Pa");
+
+  const double h1 = dam.downstream_depth;
+  const double bore_level = h1 + std::max(3 * l0, 0.25 * (dam.column_height - h1));
+  auto front = [&](const Sim& s) {
+    if (h1 <= 0) return mps::probes::surge_front(s.particles(), l0);
+    double x = 0;
+    for (double xs = 0; xs < dam.tank_length; xs += 2 * l0)
+      if (mps::probes::water_level(s.particles(), xs, xs + 2 * l0, l0) > bore_level) x = xs + 2 * l0;
+    return x;
+  };
+  auto probe = [&](const Sim& s) {
+    std::vector<double> row{double(s.time())};
+    if (c.front) row.push_back(front(s));
+    for (double g : c.gauges) row.push_back(mps::probes::water_level(s.particles(), g - l0, g + l0, l0));
+    for (double y : c.sensors)
+      row.push_back(mps::probes::mean_pressure(s.particles(), mps::Vec<2>(dam.tank_length, y - c.sensor_diameter / 2),
+                                               mps::Vec<2>(dam.tank_length + l0, y + c.sensor_diameter / 2),
+                                               mps::Kind::Wall));
+    return row;
+  };
+
+  // Profiles at chosen times (first step at or after each).
+  std::unique_ptr<mps::io::CsvWriter> profiles, velocities;
+  std::vector<double> ptimes = c.profile_times;
+  if (c.profile_every > 0)
+    for (double t = 0; t <= o.end_time + 1e-12; t += c.profile_every) ptimes.push_back(t);
+  std::sort(ptimes.begin(), ptimes.end());
+  std::size_t next_profile = 0, next_velocity = 0;
+  if (!ptimes.empty()) profiles = std::make_unique<mps::io::CsvWriter>(out / "profiles.csv", std::vector<std::string>{"t_s", "x_m", "eta_m"});
+  if (!c.velocity_stations.empty())
+    velocities = std::make_unique<mps::io::CsvWriter>(
+        out / "velocity_profiles.csv", std::vector<std::string>{"t_s", "x_m", "y_m", "u_m_s", "v_m_s", "particles"});
+  sim.every(0, [&](const Sim& s) {
+    const double t = s.time();
+    const auto& P = s.particles();
+    while (profiles && next_profile < ptimes.size() && t >= ptimes[next_profile] - 1e-12) {
+      for (double xs = 0; xs + 2 * l0 <= dam.tank_length + 1e-12; xs += 2 * l0)
+        profiles->row({t, xs + l0, mps::probes::water_level(P, xs, xs + 2 * l0, l0)});
+      ++next_profile;
+    }
+    while (velocities && next_velocity < c.velocity_times.size() && t >= c.velocity_times[next_velocity] - 1e-12) {
+      for (double xv : c.velocity_stations) {
+        const int rows = int(std::ceil(dam.tank_height / l0));
+        std::vector<double> su(rows, 0), sv(rows, 0);
+        std::vector<int> cnt(rows, 0);
+        for (std::size_t i = 0; i < P.size(); ++i) {
+          const auto ci = Eigen::Index(i);
+          if (P.kind[i] != mps::Kind::Fluid || std::abs(P.x(0, ci) - xv) >= l0) continue;
+          const int r = int(P.x(1, ci) / l0);
+          if (r < 0 || r >= rows) continue;
+          su[r] += P.u(0, ci);
+          sv[r] += P.u(1, ci);
+          ++cnt[r];
+        }
+        for (int r = 0; r < rows; ++r)
+          if (cnt[r]) velocities->row({t, xv, (r + 0.5) * l0, su[r] / cnt[r], sv[r] / cnt[r], double(cnt[r])});
+      }
+      ++next_velocity;
+    }
+  });
+
+  mps::io::JsonObject rec;
+  rec.set("tank_length_m", dam.tank_length)
+      .set("tank_height_m", dam.tank_height)
+      .set("column_length_m", dam.column_length)
+      .set("column_height_m", dam.column_height)
+      .set("downstream_depth_m", dam.downstream_depth)
+      .set("gate_speed_m_s", dam.gate_speed)
+      .set("gate_thickness_m", dam.has_gate() ? dam.gate_layers * l0 : 0.0)
+      .set("gauges_x_m", c.gauges)
+      .set("pressure_sensors_y_m", c.sensors)
+      .set("sensor_diameter_m", c.sensor_diameter)
+      .set("bore_level_m", h1 > 0 ? bore_level : 0.0);
+  const int rc = run<Sim>(name, o, sim, cols, probe, o.probe_every > 0 ? o.probe_every : c.default_probe_every, rec,
+                          threads);
+  if (profiles) profiles->close();
+  if (velocities) velocities->close();
+  return rc;
+}
+
+}  // namespace app

@@ -1,0 +1,26 @@
+// Zhou, De Kat & Buchner (1999) dam break against the downstream wall: tank
+// 3.22 m long, column 1.2 m x 0.6 m, dry bed; gauges H1 (x = 2.725 m) and H2
+// (x = 2.228 m), pressure sensor P1 on the downstream wall (centre 0.160 m,
+// 90 mm face).
+//
+//   zhou --out out/zhou --dx 0.01 --end-time 4
+//
+// probes.csv: t_s, H1_m, H2_m, P1_Pa.
+
+#include "common/dam_break_case.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App cli("mps zhou: dam break impacting the downstream wall, Zhou et al. (1999)");
+  app::CommonOptions o{.out = "out/zhou", .dx = 0.01, .end_time = 2.0};
+  app::DamBreakCase c;
+  c.dam = {.tank_length = 3.22, .tank_height = 1.0, .column_length = 1.2, .column_height = 0.6};
+  c.gauges = {2.725, 2.228};
+  c.gauge_names = {"H1_m", "H2_m"};
+  c.sensors = {0.160};
+  c.sensor_names = {"P1_Pa"};
+  c.sensor_diameter = 0.09;
+  c.front = false;
+  c.default_probe_every = 0.001;
+  add_common_flags(cli, o);
+  return app::guarded_main(cli, argc, argv, [&] { return app::run_dam_break("zhou", c, o); });
+}

@@ -1,0 +1,272 @@
+"""Validation driver: runs every dam-break case of the source paper at its
+validation resolution, compares with experiment or the shallow-water solution,
+and writes into one folder a PNG per compared quantity, metrics.json and
+report.md (a table per case: metric, value, resolution, particles, wall time).
+
+usage: run_all.py --bin build/release/examples --out out/validation [--quick]
+                  [--only martin_moyce,janosi,larocque,zhou] [--threads N]
+--quick runs coarse, short versions (minutes) to check the pipeline."""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import analytic  # noqa: E402
+import mpsval  # noqa: E402
+
+G, RHO = 9.81, 1000.0
+ap = argparse.ArgumentParser()
+ap.add_argument("--bin", required=True)
+ap.add_argument("--out", required=True)
+ap.add_argument("--quick", action="store_true")
+ap.add_argument("--only", default="martin_moyce,janosi,larocque,zhou")
+ap.add_argument("--threads", type=int, default=0)
+args = ap.parse_args()
+os.makedirs(args.out, exist_ok=True)
+only = args.only.split(",")
+metrics, tables = {}, {}
+t_start = time.time()
+
+
+def run(exe, name, *flags):
+    out = os.path.join(args.out, "runs", name)
+    cmd = [os.path.join(args.bin, exe), "--out", out, "--threads", str(args.threads)] + [str(f) for f in flags]
+    print("run:", " ".join(cmd), flush=True)
+    subprocess.run(cmd, check=True, stderr=subprocess.DEVNULL if args.quick else None)
+    r = json.load(open(os.path.join(out, "run.json")))
+    assert r["status"] == "completed" and r["fluid_particles_conserved"], (name, r["status"])
+    return out, r
+
+
+def row(case, metric, value, r, formula=""):
+    tables.setdefault(case, []).append(
+        (metric, value, r["parameters"]["spacing_m"], r["particles"]["total"], r["wall_time_s"], formula))
+    metrics.setdefault(case, {})[metric] = value
+
+
+def save(fig, name):
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, name), dpi=110)
+    plt.close(fig)
+
+
+# ---- 1. Martin & Moyce (1952) -------------------------------------------------
+if "martin_moyce" in only:
+    a = 0.05715
+    for n2 in (2, 1):
+        if args.quick:
+            series = [a / 10]
+        else:
+            series = [a / 20, a / 40, 0.00125, 0.00075] if n2 == 2 else [a / 20, 0.00125]
+        front, height = mpsval.data("martin_moyce_1952_n2_%d_front.csv" % n2), mpsval.data(
+            "martin_moyce_1952_n2_%d_height.csv" % n2)
+        end = 0.3 if n2 == 2 else 0.45
+        fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+        for l0 in series:
+            out, r = run("martin_moyce", "mm_n2_%d_l0_%.5f" % (n2, l0), "--n2", n2, "--dx", l0,
+                         "--end-time", 0.1 if args.quick else end)
+            p = mpsval.read_csv(os.path.join(out, "probes.csv"))
+            ez, eh = mpsval.martin_moyce_errors(p, n2)
+            case = "Martin & Moyce n2=%d" % n2
+            row(case, "Z error, l0=%.5f m" % l0, ez, r, "mean |Z_sim - Z_exp| / Z_exp over the table's T")
+            row(case, "H error, l0=%.5f m" % l0, eh, r, "mean |H_sim - H_exp| / H_exp over tau in [0.5, 3]")
+            lab = "WC-MPS, l0 = %.2f mm (%d particles)" % (l0 * 1e3, r["particles"]["total"])
+            ax[0].plot(p["T"], p["Z"], label=lab)
+            ax[1].plot(p["tau"], p["H"], label=lab)
+        ax[0].plot(front["T"], front["Z"], "ko", label="Martin & Moyce (1952)")
+        ax[1].plot(height["tau"], height["H"], "ko", label="Martin & Moyce (1952)")
+        tl = "T = t sqrt(2g/a) [-]" if n2 == 2 else "T = t sqrt(g/a) [-]"
+        ax[0].set(xlabel=tl, ylabel="Z = x_front / a [-]", title="Surge front, n^2 = %d" % n2, xlim=(0, 3.5))
+        ax[1].set(xlabel="tau = t sqrt(g/a) [-]", ylabel="H = eta / (n^2 a) [-]", title="Residual height at the wall",
+                  xlim=(0, 4))
+        for x in ax:
+            x.legend(fontsize=7)
+            x.grid(alpha=0.3)
+        save(fig, "martin_moyce_n2_%d.png" % n2)
+
+# ---- 2. Janosi et al. (2004), wet bed vs Stoker -------------------------------
+if "janosi" in only:
+    h0, L, gate = 0.15, 0.38, 0.38
+    for h1 in (0.038, 0.018):
+        l0 = 0.01 if args.quick else 0.0025
+        end = 0.3 if args.quick else 0.5
+        hm, um, S = analytic.stoker(h0, h1)
+        for gated in (True, False):
+            tag = "gate" if gated else "instant"
+            flags = ["--dx", l0, "--end-time", end, "--downstream-depth", h1, "--profile-every", 0.02]
+            if not gated:
+                flags.append("--no-gate")
+            out, r = run("janosi_wet_bed", "janosi_h1_%.3f_%s" % (h1, tag), *flags)
+            p = mpsval.read_csv(os.path.join(out, "probes.csv"))
+            prof = mpsval.read_csv(os.path.join(out, "profiles.csv"))
+            # Stoker is valid until the back-wall reflection arrives, t < L / c0.
+            t_valid = L / math.sqrt(G * h0)
+            sel = (p["t_s"] >= 0.1) & (p["t_s"] <= t_valid)
+            s_sim = float(np.polyfit(p["t_s"][sel], p["front_m"][sel], 1)[0])
+            # Plateau: middle half of [gate + (u_m - c_m) t, gate + S t] at profile times in the window.
+            cm = math.sqrt(G * hm)
+            plateau = []
+            for t in sorted(set(prof["t_s"])):
+                if t < 0.15 or t > t_valid:
+                    continue
+                xa, xb = gate + (um - cm) * t, gate + S * t
+                m = (prof["t_s"] == t) & (prof["x_m"] > xa + 0.25 * (xb - xa)) & (prof["x_m"] < xb - 0.25 * (xb - xa))
+                plateau.append(prof["eta_m"][m].mean())
+            hm_sim = float(np.mean(plateau))
+            case = "Janosi wet bed h1=%.3f m (%s)" % (h1, "gate 1.5 m/s" if gated else "instantaneous")
+            row(case, "bore speed [m/s]", s_sim, r, "slope of the bore position over t in [0.1, L/c0]")
+            row(case, "bore speed error", (s_sim - S) / S, r, "(S_sim - S_Stoker)/S_Stoker, S_Stoker = %.3f m/s" % S)
+            row(case, "plateau depth [m]", hm_sim, r, "mean eta over the middle half of the plateau, t in [0.15, L/c0]")
+            row(case, "plateau depth error", (hm_sim - hm) / hm, r, "(h_sim - h_m)/h_m, h_m = %.4f m" % hm)
+            fig, ax = plt.subplots(figsize=(10, 4))
+            for t in (0.1, 0.2, 0.3):
+                m = np.isclose(prof["t_s"], prof["t_s"][np.argmin(np.abs(prof["t_s"] - t))])
+                tt = prof["t_s"][m][0]
+                ax.plot(prof["x_m"][m], prof["eta_m"][m], label="WC-MPS t = %.2f s" % tt)
+                x = np.linspace(0, 2.93, 600)
+                xi = x - gate
+                hr = np.where(xi < -math.sqrt(G * h0) * tt, h0,
+                              np.where(xi < (um - cm) * tt, (2 * math.sqrt(G * h0) - xi / tt) ** 2 / (9 * G),
+                                       np.where(xi < S * tt, hm, h1)))
+                ax.plot(x, hr, "k--", lw=0.8, label="Stoker t = %.2f s" % tt if t == 0.1 else None)
+            ax.set(xlabel="x from the upstream wall [m]", ylabel="free-surface elevation eta [m]",
+                   title="Janosi et al. wet bed, h0 = 0.15 m, h1 = %.3f m, %s" % (h1, tag), xlim=(0, 1.2))
+            ax.legend(fontsize=7)
+            ax.grid(alpha=0.3)
+            save(fig, "janosi_h1_%.3f_%s_profiles.png" % (h1, tag))
+            fig, ax = plt.subplots(figsize=(6, 4))
+            ax.plot(p["t_s"], p["front_m"] - gate, label="WC-MPS bore")
+            ax.plot(p["t_s"], S * p["t_s"], "k--", label="Stoker, S = %.3f m/s" % S)
+            ax.set(xlabel="t [s]", ylabel="bore position from the gate [m]", title="Bore, h1 = %.3f m, %s" % (h1, tag))
+            ax.legend()
+            ax.grid(alpha=0.3)
+            save(fig, "janosi_h1_%.3f_%s_bore.png" % (h1, tag))
+
+# ---- 3. LaRocque et al. (2013) vs Ritter --------------------------------------
+if "larocque" in only:
+    gate = 3.37
+    for h0 in (0.25, 0.35):
+        l0 = 0.03 if args.quick else 0.01
+        end = (0.5 if args.quick else 2.0) if h0 == 0.25 else 0.3
+        out, r = run("larocque", "larocque_h0_%.2f" % h0, "--h0", h0, "--dx", l0, "--end-time", end)
+        prof = mpsval.read_csv(os.path.join(out, "profiles.csv"))
+        vel = mpsval.read_csv(os.path.join(out, "velocity_profiles.csv"))
+        case = "LaRocque h0=%.2f m" % h0
+        fig, ax = plt.subplots(figsize=(10, 4))
+        for t in sorted(set(prof["t_s"])):
+            m = prof["t_s"] == t
+            x = prof["x_m"][m]
+            hr, _ = analytic.ritter(x - gate, t, h0)
+            up = (x < gate) & (x > 0.5)  # upstream of the gate, away from the back wall
+            e = float(np.sqrt(np.mean((prof["eta_m"][m][up] - hr[up]) ** 2)))
+            row(case, "profile RMS error upstream, t=%.2f s [m]" % t, e, r,
+                "sqrt(mean (eta_sim - h_Ritter)^2) over 0.5 m < x < gate")
+            ax.plot(x, prof["eta_m"][m], label="WC-MPS t = %.2f s" % t)
+            ax.plot(x, hr, "k--", lw=0.8, label="Ritter" if t == min(prof["t_s"]) else None)
+        ax.set(xlabel="x from the upstream wall [m] (gate at 3.37 m)", ylabel="eta [m]",
+               title="LaRocque et al. dry bed, h0 = %.2f m" % h0)
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+        save(fig, "larocque_h0_%.2f_profiles.png" % h0)
+        fig, ax = plt.subplots(figsize=(6, 5))
+        for t in sorted(set(vel["t_s"])):
+            m = vel["t_s"] == t
+            xs = vel["x_m"][m][0]
+            _, ur = analytic.ritter(np.array([xs - gate]), t, h0)
+            hr, _ = analytic.ritter(np.array([xs - gate]), t, h0)
+            w = vel["particles"][m]
+            ubar = float(np.sum(vel["u_m_s"][m] * w) / np.sum(w))
+            row(case, "depth-averaged u at x=%.2f m, t=%.2f s [m/s]" % (xs, t), ubar, r,
+                "particle-weighted mean of u in the strip; Ritter %.3f m/s" % ur[0])
+            row(case, "depth-averaged u error, t=%.2f s" % t, (ubar - ur[0]) / ur[0] if ur[0] else float("nan"), r,
+                "(u_sim - u_Ritter)/u_Ritter")
+            ax.plot(vel["u_m_s"][m], vel["y_m"][m], "o-", ms=3, label="WC-MPS t = %.2f s" % t)
+            ax.plot([ur[0], ur[0]], [0, hr[0]], "k--", lw=0.8)
+        ax.set(xlabel="horizontal velocity u [m/s]", ylabel="height above the bed y [m]",
+               title="Velocity %.1f m upstream of the gate (Ritter: dashed)" % (gate - xs))
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+        save(fig, "larocque_h0_%.2f_velocity.png" % h0)
+
+# ---- 4. Zhou et al. (1999) -----------------------------------------------------
+if "zhou" in only:
+    H, t0 = 0.6, 3.42
+    h1, h2, p1 = mpsval.data("zhou_1999_gauge_H1.csv"), mpsval.data("zhou_1999_gauge_H2.csv"), mpsval.data(
+        "zhou_1999_pressure_P1.csv")
+    runs = [(0.015, 0, 4.0), (0.01, 0, 4.0)] if not args.quick else [(0.04, 0, 1.8)]
+    study = [] if args.quick else [(0.015, c, 2.0) for c in (10, 25, 35)]
+    results = {}
+    for l0, c0, end in runs + study:
+        name = "zhou_l0_%.3f_c0_%s" % (l0, c0 or "default")
+        out, r = run("zhou", name, "--dx", l0, "--end-time", end, "--c0", c0)
+        p = mpsval.read_csv(os.path.join(out, "probes.csv"))
+        results[(l0, c0)] = (p, r)
+        case = "Zhou l0=%.3f m, c0=%s" % (l0, ("%g m/s" % c0) if c0 else "default %.1f m/s" % r["parameters"]["sound_speed_m_s"])
+        tsim = p["t_s"]
+        for gname, g in (("H1", h1), ("H2", h2)):
+            t = g["t_s_raw"] - t0
+            m = (t >= 0) & (t <= tsim[-1])
+            row(case, "%s RMS error [m]" % gname, mpsval.rms_error(tsim, p[gname + "_m"], t[m], g["h_m"][m]), r,
+                "sqrt(mean (h_sim - h_exp)^2) over the recorded window, t = t_raw - 3.42 s")
+        ps = p["P1_Pa"] / (RHO * G * H)
+        ts = tsim * math.sqrt(G / H)
+        k = int(np.argmax(ps))
+        row(case, "P1 peak p/(rho g H)", float(ps[k]), r, "max of the sensor's mean wall pressure")
+        row(case, "P1 peak time t*", float(ts[k]), r, "t* = t sqrt(g/H); experiment peak %.3f at %.2f" % (
+            p1["pstar"].max(), p1["tstar"][np.argmax(p1["pstar"])]))
+        m = (p1["tstar"] >= 2) & (p1["tstar"] <= 7) & (p1["tstar"] <= ts[-1])
+        row(case, "P1 RMS error of p/(rho g H), t* in [2, 7]", mpsval.rms_error(ts, ps, p1["tstar"][m], p1["pstar"][m]),
+            r, "sqrt(mean (p*_sim - p*_exp)^2)")
+        # Noise: RMS of P1 minus its 20 ms centred moving average, after impact.
+        dt = float(np.median(np.diff(tsim)))
+        w = max(1, int(round(0.02 / dt)))
+        smooth = np.convolve(p["P1_Pa"], np.ones(w) / w, mode="same")
+        after = tsim > 0.6
+        row(case, "P1 noise [Pa]", float(np.sqrt(np.mean((p["P1_Pa"][after] - smooth[after]) ** 2))), r,
+            "RMS of P1 minus its 20 ms moving average, t > 0.6 s")
+    for gname, g in (("H1", h1), ("H2", h2)):
+        fig, ax = plt.subplots(figsize=(8, 4))
+        for (l0, c0), (p, r) in results.items():
+            if c0 == 0:
+                ax.plot(p["t_s"], p[gname + "_m"], label="WC-MPS l0 = %g m (%d particles)" % (l0, r["particles"]["total"]))
+        ax.plot(g["t_s_raw"] - t0, g["h_m"], "k.", label="Zhou et al. (1999), t = t_raw - 3.42 s")
+        ax.set(xlabel="t [s]", ylabel="water height [m]", title="Gauge %s" % gname, xlim=(0, 4))
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+        save(fig, "zhou_%s.png" % gname)
+    for label, keep in (("resolution", lambda c0: c0 == 0), ("sound_speed", lambda c0: True)):
+        fig, ax = plt.subplots(figsize=(8, 4))
+        for (l0, c0), (p, r) in results.items():
+            if keep(c0) and (label == "resolution" or l0 == 0.015 or args.quick):
+                ax.plot(p["t_s"] * math.sqrt(G / H), p["P1_Pa"] / (RHO * G * H), lw=0.8,
+                        label="WC-MPS l0 = %g m, c0 = %.0f m/s" % (l0, r["parameters"]["sound_speed_m_s"]))
+        ax.plot(p1["tstar"], p1["pstar"], "k.", label="Buchner (2002) experiment")
+        ax.set(xlabel="t* = t sqrt(g/H) [-]", ylabel="p / (rho g H) [-]", title="Pressure P1 on the downstream wall",
+               xlim=(0, 8))
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+        save(fig, "zhou_P1_%s.png" % label)
+
+# ---- report ------------------------------------------------------------------
+total = time.time() - t_start
+json.dump(metrics, open(os.path.join(args.out, "metrics.json"), "w"), indent=1)
+with open(os.path.join(args.out, "report.md"), "w") as f:
+    f.write("# mps validation report\n\n%s run, total wall time %.0f s on %d thread(s) (0 = all).\n\n" % (
+        "quick" if args.quick else "full", total, args.threads))
+    for case, rows in tables.items():
+        f.write("## %s\n\n| metric | value | l0 [m] | particles | wall time [s] | formula |\n|---|---|---|---|---|---|\n" % case)
+        for metric, value, l0, n, wall, formula in rows:
+            f.write("| %s | %.4g | %.5g | %d | %.1f | %s |\n" % (metric, value, l0, n, wall, formula))
+        f.write("\n")
+    f.write("Plots: " + ", ".join(sorted(n for n in os.listdir(args.out) if n.endswith(".png"))) + "\n")
+print("report: %s (%.0f s)" % (os.path.join(args.out, "report.md"), total))
