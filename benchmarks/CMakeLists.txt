@@ -1,1 +1,6 @@
-
+find_package(benchmark REQUIRED)
+foreach(bench neighbors solver_step)
+  add_executable(bench_${bench} ${bench}.cpp)
+  target_link_libraries(bench_${bench} PRIVATE mps::mps benchmark::benchmark)
+  mps_project_target(bench_${bench})
+endforeach()

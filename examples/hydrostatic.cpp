@@ -24,6 +24,10 @@ int main(int argc, char** argv) {
     prm.expected_max_speed = tank.expected_max_speed();
     prm.sound_speed = o.c0 > 0 ? o.c0 : 10 * prm.expected_max_speed;
     const int dummies = mps::boundary::WallAndDummy::dummy_layers(prm.re_over_l0 * o.dx, o.dx);
+    std::tie(prm.domain_lo, prm.domain_hi) = tank.domain(o.dx, dummies);
+    std::tie(prm.fluid_lo, prm.fluid_hi) = tank.fluid_region(o.dx);
+    tank.validate(o.dx);
+    app::check_memory(tank.estimated_particles(o.dx, dummies), "--dx", o.dx);
     const auto out = app::prepare_output(o.out);
     mps::Solver<mps::model<2>> sim(tank.build(o.dx, dummies), prm);
     using Sim = decltype(sim);

@@ -41,11 +41,11 @@ int main(int argc, char** argv) {
     prm.expected_max_speed = dam.expected_max_speed();
     prm.sound_speed = o.c0 > 0 ? o.c0 : 10 * prm.expected_max_speed;
     const int dummies = mps::boundary::WallAndDummy::dummy_layers(prm.re_over_l0 * o.dx, o.dx);
+    std::tie(prm.domain_lo, prm.domain_hi) = dam.domain(o.dx, dummies);
+    std::tie(prm.fluid_lo, prm.fluid_hi) = dam.fluid_region(o.dx);
+    dam.validate(o.dx);
+    app::check_memory(dam.estimated_particles(o.dx, dummies), "--dx", o.dx);
     auto particles = dam.build(o.dx, dummies);
-    // Domain: the tank and its walls, with the tank's height again above for splashes.
-    const double margin = (1 + dummies) * o.dx;
-    prm.domain_lo = mps::Vec<2>(-margin, -margin);
-    prm.domain_hi = mps::Vec<2>(dam.tank_length + margin, 3 * dam.tank_height);
     const auto out = app::prepare_output(o.out);
     mps::Solver<mps::model<2>> sim(std::move(particles), prm);
     using Sim = decltype(sim);

@@ -53,6 +53,30 @@ add_test(NAME martin_moyce_quick_check COMMAND ${Python3_EXECUTABLE} ${_val}/che
 set_tests_properties(martin_moyce_quick_run PROPERTIES FIXTURES_SETUP mm_quick LABELS case)
 set_tests_properties(martin_moyce_quick_check PROPERTIES FIXTURES_REQUIRED mm_quick LABELS case)
 
+# Quick versions of the other cases: coarse, short, one physical check each.
+function(mps_case_test name check)
+  add_test(NAME ${name}_quick_run COMMAND ${ARGN} --out ${_out}/${name}_quick)
+  add_test(NAME ${name}_quick_check COMMAND ${Python3_EXECUTABLE} ${_val}/check_case.py ${check} ${_out}/${name}_quick)
+  set_tests_properties(${name}_quick_run PROPERTIES FIXTURES_SETUP ${name}_q LABELS case)
+  set_tests_properties(${name}_quick_check PROPERTIES FIXTURES_REQUIRED ${name}_q LABELS case)
+endfunction()
+mps_case_test(janosi front janosi_wet_bed --dx 0.01 --end-time 0.25)
+mps_case_test(janosi_no_gate front janosi_wet_bed --dx 0.01 --end-time 0.25 --no-gate --downstream-depth 0.018)
+mps_case_test(larocque front larocque --dx 0.03 --end-time 0.5)
+mps_case_test(zhou zhou zhou --dx 0.03 --end-time 1.2)
+add_test(NAME dam_break_quick_run COMMAND dam_break --out ${_out}/dam_break_quick --dx 0.02 --end-time 0.1
+  --tank-length 1 --tank-height 0.5 --column-length 0.3 --column-height 0.3 --gauge 0.5 --gauge 0.2
+  --pressure-sensor 0.05)
+add_test(NAME dam_break_quick_check COMMAND ${Python3_EXECUTABLE} ${_val}/check_case.py columns
+  ${_out}/dam_break_quick t_s front_m gauge1_m gauge2_m pressure1_Pa)
+set_tests_properties(dam_break_quick_run PROPERTIES FIXTURES_SETUP dam_break_q LABELS case)
+set_tests_properties(dam_break_quick_check PROPERTIES FIXTURES_REQUIRED dam_break_q LABELS case)
+foreach(example dam_break zhou)
+  add_test(NAME ${example}_bad_input
+    COMMAND ${Python3_EXECUTABLE} ${_val}/check_bad_input.py $<TARGET_FILE:${example}> ${_out}/${example}_bad_input)
+  set_tests_properties(${example}_bad_input PROPERTIES LABELS cli)
+endforeach()
+
 # Validation (label `validation`, not in the default run): a/20 against the
 # tables; the bound 0.12 is the issue's acceptance limit.
 add_test(NAME martin_moyce_n2_2_a20_run

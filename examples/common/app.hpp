@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <csignal>
+#include <sstream>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -25,7 +27,7 @@
 namespace app {
 
 struct CommonOptions {
-  std::string out;
+  std::string out{};
   double dx = 0;          // [m]
   double end_time = 0;    // [s]
   double c0 = 0;          // [m/s], 0: the case's default rule
@@ -39,7 +41,34 @@ struct CommonOptions {
   double viscosity = 1e-6;
   double alpha = 0.1;
   bool keep_negative_pressure = false;
+  double checkpoint_every = 0;  // [s], 0: none
+  std::string restart{};        // checkpoint file to resume from
 };
+
+/// Set by SIGINT / SIGTERM; the run stops cleanly after the current step.
+inline volatile std::sig_atomic_t g_signal = 0;
+extern "C" inline void on_signal(int s) { g_signal = s; }
+
+/// Refuses a case whose particles would not fit in the memory available now.
+inline void check_memory(double particles, const std::string& flag, double value) {
+  // Measured resident memory: about 0.5 kB per particle at re = 3.1 l0
+  // (fields, neighbour list with skin, workspace); 1 kB leaves room for output.
+  constexpr double bytes_per_particle = 1024;
+  double available = 0;
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  double kb = 0;
+  std::string unit;
+  while (meminfo >> key >> kb >> unit)
+    if (key == "MemAvailable:") available = kb * 1024;
+  const double need = particles * bytes_per_particle;
+  if (available > 0 && need > available) {
+    std::ostringstream m;
+    m << flag << " = " << value << " would need about " << particles << " particles (~" << need / 1073741824.0
+      << " GiB), more than the " << available / 1073741824.0 << " GiB of memory available; use a larger spacing";
+    throw mps::InvalidArgument(m.str());
+  }
+}
 
 /// Copies the common numerical flags into solver parameters.
 template <int D>
@@ -101,6 +130,12 @@ inline void add_common_flags(CLI::App& cli, CommonOptions& o) {
       ->capture_default_str();
   cli.add_flag("--keep-negative-pressure", o.keep_negative_pressure,
                "keep fluid pressures below zero instead of clamping them to 0");
+  cli.add_option("--checkpoint-every", o.checkpoint_every,
+                 "interval between checkpoints [s] (0: none); checkpoint.mpsc and checkpoint.prev.mpsc in --out")
+      ->check(non_negative("s"))
+      ->capture_default_str();
+  cli.add_option("--restart", o.restart, "resume from this checkpoint file (same case flags as the original run)")
+      ->check(CLI::ExistingFile);
   cli.add_option("--threads", o.threads, "OpenMP threads (0: all available)")
       ->check(non_negative(""))
       ->capture_default_str();
@@ -193,15 +228,42 @@ int run(const std::string& case_name, const CommonOptions& o, Sim& sim, const st
       .set("openmp", openmp_record(threads))
       .set("warnings", sim.warnings());
 
-  mps::io::CsvWriter csv(out / "probes.csv", columns);
-  std::unique_ptr<mps::io::VtuSeries> frames;
-  if (o.vtu_every > 0) {
-    frames = std::make_unique<mps::io::VtuSeries>(out, "frames");
-    sim.every(o.vtu_every, [&](const Sim& s) { frames->write(s.particles(), s.reference().n0, double(s.time())); });
+  if (!o.restart.empty()) {
+    sim.restore(o.restart);
+    std::fprintf(stderr, "%s: resumed from %s at t = %.6g s, step %ld\n", case_name.c_str(), o.restart.c_str(),
+                 double(sim.time()), sim.steps());
+    if (!(o.end_time > sim.time())) {
+      std::ostringstream m;
+      m << "--end-time = " << o.end_time << " s is not after the restart time " << sim.time() << " s";
+      throw mps::InvalidArgument(m.str());
+    }
   }
+  const double resume = o.restart.empty() ? -1.0 : double(sim.time());
+  record.set("restarted_from", o.restart).set("restart_time_s", resume);
+  mps::io::CsvWriter csv(out / "probes.csv", columns, resume);
+  std::unique_ptr<mps::io::VtuSeries> frames;
+  auto frame = [&](const Sim& s) {
+    if (!frames) frames = std::make_unique<mps::io::VtuSeries>(out, "frames", resume);
+    frames->write(s.particles(), s.reference().n0, double(s.time()));
+  };
+  if (o.vtu_every > 0) sim.every(o.vtu_every, frame);
   sim.every(probe_every, [&](const Sim& s) { csv.row(probe(s)); });
+  auto checkpoint = [&](const Sim& s) {
+    // Keep the last two: write the new one beside, then rotate.
+    namespace fs = std::filesystem;
+    s.save_checkpoint(out / "checkpoint.next.mpsc");
+    if (fs::exists(out / "checkpoint.mpsc")) fs::rename(out / "checkpoint.mpsc", out / "checkpoint.prev.mpsc");
+    fs::rename(out / "checkpoint.next.mpsc", out / "checkpoint.mpsc");
+  };
+  if (o.checkpoint_every > 0) sim.every(o.checkpoint_every, checkpoint);
   mps::io::Progress progress(o.end_time);
-  sim.every(0, [&](const Sim& s) { progress.update(s.time(), s.steps(), s.dt(), s.particles().size()); });
+  g_signal = 0;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  sim.every(0, [&](const Sim& s) {
+    if (g_signal) throw mps::Interrupted("interrupted by signal " + std::to_string(int(g_signal)));
+    progress.update(s.time(), s.steps(), s.dt(), s.particles().size());
+  });
 
   int rc = 0;
   std::string status = "completed";
@@ -211,8 +273,18 @@ int run(const std::string& case_name, const CommonOptions& o, Sim& sim, const st
     std::cerr << "error: simulation stopped: " << e.what() << '\n';
     status = std::string("stopped: ") + e.what();
     rc = 3;
-    if (frames) frames->write(sim.particles(), sim.reference().n0, double(sim.time()));
+    frame(sim);
+  } catch (const mps::Interrupted& e) {
+    const int sig = int(g_signal);
+    std::cerr << "mps: " << e.what() << " at t = " << sim.time() << " s, step " << sim.steps()
+              << "; writing checkpoint.mpsc and a last frame\n";
+    checkpoint(sim);
+    frame(sim);
+    status = std::string(e.what()) + "; resume with --restart " + (out / "checkpoint.mpsc").string();
+    rc = 128 + sig;
   }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   progress.update(sim.time(), sim.steps(), sim.dt(), sim.particles().size(), true);
   csv.close();
   const std::size_t fluid_now = sim.particles().count(mps::Kind::Fluid);

@@ -89,7 +89,10 @@ inline int run_dam_break(const std::string& name, const DamBreakCase& c, const C
   prm.sound_speed = o.c0 > 0 ? o.c0 : 10 * prm.expected_max_speed;
   const int dummies = mps::boundary::WallAndDummy::dummy_layers(prm.re_over_l0 * o.dx, o.dx);
   std::tie(prm.domain_lo, prm.domain_hi) = dam.domain(o.dx, dummies);
-  auto particles = dam.build(o.dx, dummies);  // validates the geometry
+  std::tie(prm.fluid_lo, prm.fluid_hi) = dam.fluid_region(o.dx);
+  dam.validate(o.dx);
+  check_memory(dam.estimated_particles(o.dx, dummies), "--dx", o.dx);
+  auto particles = dam.build(o.dx, dummies);
   const auto out = prepare_output(o.out);
   mps::Solver<mps::model<2>> sim(std::move(particles), prm, dam.moving_walls());
   using Sim = decltype(sim);

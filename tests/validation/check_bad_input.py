@@ -29,6 +29,14 @@ cases = [
     (["--threads", "1.5"], ["--threads"]),
     (["--out", os.path.join(blocked, "sub")], ["--out", "cannot create"]),
 ]
+if os.path.basename(exe) == "dam_break":
+    cases += [
+        (["--tank-length", "0.5", "--column-length", "0.6"], ["does not fit in the tank"]),
+        (["--column-height", "0.7", "--tank-height", "0.5"], ["taller than the tank walls"]),
+        (["--gauge", "5"], ["--gauge", "beyond the tank"]),
+        (["--pressure-sensor", "2"], ["--pressure-sensor", "above the tank walls"]),
+        (["--downstream-depth", "0.5", "--column-height", "0.4"], ["downstream depth"]),
+    ]
 failures = 0
 for k, (args, words) in enumerate(cases):
     out = os.path.join(work, "case%d" % k)

@@ -188,8 +188,7 @@ if "larocque" in only:
             ubar = float(np.sum(vel["u_m_s"][m] * w) / np.sum(w))
             row(case, "depth-averaged u at x=%.2f m, t=%.2f s [m/s]" % (xs, t), ubar, r,
                 "particle-weighted mean of u in the strip; Ritter %.3f m/s" % ur[0])
-            row(case, "depth-averaged u error, t=%.2f s" % t, (ubar - ur[0]) / ur[0] if ur[0] else float("nan"), r,
-                "(u_sim - u_Ritter)/u_Ritter")
+            row(case, "depth-averaged u error, t=%.2f s [m/s]" % t, ubar - ur[0], r, "u_sim - u_Ritter")
             ax.plot(vel["u_m_s"][m], vel["y_m"][m], "o-", ms=3, label="WC-MPS t = %.2f s" % t)
             ax.plot([ur[0], ur[0]], [0, hr[0]], "k--", lw=0.8)
         ax.set(xlabel="horizontal velocity u [m/s]", ylabel="height above the bed y [m]",
@@ -203,7 +202,7 @@ if "zhou" in only:
     H, t0 = 0.6, 3.42
     h1, h2, p1 = mpsval.data("zhou_1999_gauge_H1.csv"), mpsval.data("zhou_1999_gauge_H2.csv"), mpsval.data(
         "zhou_1999_pressure_P1.csv")
-    runs = [(0.015, 0, 4.0), (0.01, 0, 4.0)] if not args.quick else [(0.04, 0, 1.8)]
+    runs = [(0.015, 0, 4.0), (0.01, 0, 4.0)] if not args.quick else [(0.03, 0, 1.8)]
     study = [] if args.quick else [(0.015, c, 2.0) for c in (10, 25, 35)]
     results = {}
     for l0, c0, end in runs + study:

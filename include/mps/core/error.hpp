@@ -19,4 +19,11 @@ class SimulationError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Thrown from an observer to end a run early and cleanly (e.g. on SIGINT):
+/// the state is complete, so a checkpoint and a last frame can be written.
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace mps

@@ -6,6 +6,7 @@
 // y from the bed.
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -84,6 +85,23 @@ struct DamBreak {
   [[nodiscard]] std::vector<boundary::MovingWall<2, S>> moving_walls() const {
     if (!has_gate()) return {};
     return {boundary::MovingWall<2, S>{.velocity = Vec<2, S>(0, gate_speed), .start = 0, .stop = tank_height / gate_speed}};
+  }
+
+  /// Lattice particles the case will hold (fluid, walls, dummies, gate), for a
+  /// memory estimate before anything is allocated.
+  [[nodiscard]] double estimated_particles(S l0, int dummy_layers) const {
+    const double L = tank_length / l0, H = tank_height / l0, K = 1 + dummy_layers;
+    double n = (column_length / l0) * (column_height / l0) + (L - column_length / l0) * (downstream_depth / l0);
+    n += (L + 2 * K) * (H + K) - L * H;
+    if (has_gate()) n += gate_layers * H;
+    return n;
+  }
+
+  /// The region fluid particles must stay in: up to the centres of the first
+  /// wall layer (half a spacing beyond the walls' inner faces). A fluid centre
+  /// beyond that is inside or behind a wall layer.
+  [[nodiscard]] std::pair<Vec<2, S>, Vec<2, S>> fluid_region(S l0) const {
+    return {Vec<2, S>(-l0 / 2, -l0 / 2), Vec<2, S>(tank_length + l0 / 2, std::numeric_limits<S>::infinity())};
   }
 
   /// The box particles must stay in: the tank and its walls, with the tank

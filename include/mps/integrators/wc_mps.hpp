@@ -20,6 +20,7 @@
 // walls are advanced kinematically with their prescribed velocity.
 // Each pass is one parallel loop that reads only the fields it needs.
 
+#include <chrono>
 #include <string_view>
 
 #include "mps/core/kind.hpp"
@@ -36,6 +37,8 @@ struct WcMps {
     using S = typename St::S;
     using B = typename St::boundary_type;
     auto& P = s.particles;
+    auto& T = s.pass_seconds;
+    auto clock = std::chrono::steady_clock::now();
     const auto n = static_cast<std::ptrdiff_t>(P.size());
     const S dt = s.compute_dt();
     const S n0 = s.reference.n0;
@@ -50,10 +53,13 @@ struct WcMps {
         P.u.col(i) = s.moving_walls[P.motion[static_cast<std::size_t>(i)] - 1u].velocity_at(s.time);
 
     // --- prediction: viscosity and gravity --------------------------------
+    St::lap(T.prediction, clock);
     s.update_neighbors();
+    St::lap(T.neighbors, clock);
     const auto is_fluid = [&](std::size_t i) { return kind[i] == Kind::Fluid; };
     if constexpr (St::turbulence_type::enabled)
       s.turbulence.eddy_viscosity(P.x, s.list, w, P.u, n0, l0, s.nu_t, is_fluid);
+    St::lap(T.turbulence, clock);
     const S lap_scale = S(2 * D) / (s.reference.lambda * n0);
     const Vec<D, S> g = s.params.gravity;
     const S nu0 = s.params.viscosity;
@@ -84,7 +90,9 @@ struct WcMps {
     }
 
     // --- pressure from the number density at the predicted positions ------
+    St::lap(T.prediction, clock);
     s.update_neighbors();
+    St::lap(T.neighbors, clock);
     const bool clamp = s.params.clamp_negative_pressure;
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -124,6 +132,8 @@ struct WcMps {
       }
     }
 
+    St::lap(T.pressure, clock);
+
     // --- correction by the pressure gradient (minimum-pressure form) -------
     const S grad_scale = -dt / s.eos.density() * S(D) / n0;
 #pragma omp parallel for schedule(static)
@@ -150,6 +160,8 @@ struct WcMps {
       P.u.col(i) += s.work.col(i);
       P.x.col(i) += dt * s.work.col(i);
     }
+
+    St::lap(T.correction, clock);
 
     // --- collision guard (Koshizuka et al. 1998) ---------------------------
     const S col = s.params.collision_over_l0 * l0;
@@ -179,6 +191,7 @@ struct WcMps {
       }
     }
 
+    St::lap(T.collision, clock);
     s.time += dt;
     ++s.step;
   }

@@ -17,13 +17,29 @@ namespace mps::io {
 
 class CsvWriter {
  public:
-  CsvWriter(std::filesystem::path path, std::vector<std::string> columns)
+  /// Starts the file. With `resume_until`, the rows of an existing file at
+  /// `path` whose first column is <= resume_until are kept (a restarted run
+  /// continues its probes); its header must match.
+  CsvWriter(std::filesystem::path path, std::vector<std::string> columns, double resume_until = -1)
       : path_(std::move(path)), temp_(path_.string() + ".part"), columns_(std::move(columns)) {
     if (columns_.empty()) throw InvalidArgument("CsvWriter: no columns");
+    std::vector<std::string> kept;
+    std::string header;
+    for (std::size_t c = 0; c < columns_.size(); ++c) header += (c ? "," : "") + columns_[c];
+    if (resume_until >= 0) {
+      std::ifstream old(path_);
+      std::string line;
+      if (old && std::getline(old, line)) {
+        if (line != header) throw InvalidArgument("cannot resume " + path_.string() + ": its columns differ");
+        while (std::getline(old, line))
+          if (!line.empty() && std::stod(line.substr(0, line.find(','))) <= resume_until) kept.push_back(line);
+      }
+    }
     out_.open(temp_, std::ios::out | std::ios::trunc);
     if (!out_) throw InvalidArgument("cannot write file " + temp_.string() + ": check that the folder exists and is writable");
-    for (std::size_t c = 0; c < columns_.size(); ++c) out_ << (c ? "," : "") << columns_[c];
-    out_ << '\n';
+    out_ << header << '\n';
+    for (const auto& l : kept) out_ << l << '\n';
+    rows_ = kept.size();
   }
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;

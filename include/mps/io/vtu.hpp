@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -99,7 +100,21 @@ void write_vtu(const std::filesystem::path& path, const Particles<D, S>& p, S n0
 /// A series of frames in one folder, listed in <name>.pvd with their times.
 class VtuSeries {
  public:
-  VtuSeries(std::filesystem::path folder, std::string name) : folder_(std::move(folder)), name_(std::move(name)) {}
+  /// With `resume_until`, the frames of an existing series at times <=
+  /// resume_until are kept and numbering continues after them.
+  VtuSeries(std::filesystem::path folder, std::string name, double resume_until = -1)
+      : folder_(std::move(folder)), name_(std::move(name)) {
+    if (resume_until < 0) return;
+    std::ifstream old(folder_ / (name_ + ".pvd"));
+    std::string line;
+    while (std::getline(old, line)) {
+      const auto t = line.find("timestep=\""), f = line.find("file=\"");
+      if (t == std::string::npos || f == std::string::npos) continue;
+      const double time = std::stod(line.substr(t + 10));
+      const auto end = line.find('"', f + 6);
+      if (time <= resume_until) frames_.push_back({time, line.substr(f + 6, end - f - 6)});
+    }
+  }
 
   template <int D, std::floating_point S>
   void write(const Particles<D, S>& p, S n0, double time) {

@@ -45,6 +45,8 @@ struct Parameters {
   /// violent impact. 0 switches it off.
   S collision_over_l0 = S(0.6);
   S restitution = S(0.2);      ///< [0, 1]
+  Vec<D, S> fluid_lo = Vec<D, S>::Constant(-std::numeric_limits<S>::infinity());  ///< box fluid must stay in [m]
+  Vec<D, S> fluid_hi = Vec<D, S>::Constant(std::numeric_limits<S>::infinity());   ///< (the faces of the walls)
   S skin_over_l0 = S(0.4);     ///< Verlet skin of the neighbour list / l0 (0: rebuild every use)
   int reorder_every = 200;     ///< reorder particles by cell every this many list rebuilds (0: never)
   bool clamp_negative_pressure = true;  ///< fluid p < 0 set to 0 (tensile-instability guard)

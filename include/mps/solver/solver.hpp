@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <sstream>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "mps/core/concepts.hpp"
+#include "mps/io/checkpoint.hpp"
 #include "mps/solver/model.hpp"
 #include "mps/solver/state.hpp"
 
@@ -53,7 +55,9 @@ class Solver {
   void step() {
     const auto t0 = std::chrono::steady_clock::now();
     integrator_.step(state_);
+    auto t1 = std::chrono::steady_clock::now();
     state_.check_particles();
+    state_type::lap(state_.pass_seconds.checks, t1);
     wall_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
@@ -63,7 +67,20 @@ class Solver {
   void every(S interval, Observer f) {
     if (!(interval >= 0) || !std::isfinite(interval))
       throw InvalidArgument("Solver::every: interval must be finite and >= 0 s");
-    observers_.push_back({interval, 0, std::move(f)});
+    // An observer added after a restart does not fire again for the time the
+    // original run already reported.
+    observers_.push_back({interval, state_.time > 0 && interval > 0 ? due(interval) : 0, std::move(f)});
+  }
+
+  /// Writes the full state to a checkpoint file (atomically).
+  void save_checkpoint(const std::filesystem::path& path) const { io::write_checkpoint(path, state_); }
+
+  /// Resumes from a checkpoint written by a run of the same case and
+  /// parameters; the run then continues bit-identically (same thread count).
+  /// Call before adding observers.
+  void restore(const std::filesystem::path& path) {
+    io::read_checkpoint(path, state_);
+    for (auto& o : observers_) o.calls = o.interval > 0 ? due(o.interval) : 0;
   }
 
   /// Runs until time >= end_time, calling the observers on their schedule.
@@ -134,16 +151,21 @@ class Solver {
     return std::move(p);
   }
 
+  // Index (1-based) of the latest multiple of `interval` at or before now.
+  [[nodiscard]] long due(S interval) const {
+    return static_cast<long>(std::floor(state_.time / interval * (1 + S(1e-12)))) + 1;
+  }
+
   void notify() {
     for (auto& o : observers_) {
       if (o.interval == 0) {
         o.f(*this);
         continue;
       }
-      const long due = static_cast<long>(std::floor(state_.time / o.interval * (1 + S(1e-12)))) + 1;
-      if (o.calls < due) {
+      const long d = due(o.interval);
+      if (o.calls < d) {
         o.f(*this);
-        o.calls = due;
+        o.calls = d;
       }
     }
   }

@@ -4,6 +4,7 @@
 // Owned by the Solver; integrators get it by reference.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -60,6 +61,18 @@ struct State {
   VecField<D, S> work;   ///< per-particle vector workspace (accelerations, corrections)
   VecField<D, S> x_at_list;  ///< positions when the neighbour list was built
 
+  /// Wall-clock seconds spent in each pass of the step, summed over the run.
+  struct PassSeconds {
+    double neighbors = 0, turbulence = 0, prediction = 0, pressure = 0, correction = 0, collision = 0, checks = 0;
+  } pass_seconds;
+
+  /// Adds the time since `since` to `slot` and restarts the clock.
+  static void lap(double& slot, std::chrono::steady_clock::time_point& since) {
+    const auto now = std::chrono::steady_clock::now();
+    slot += std::chrono::duration<double>(now - since).count();
+    since = now;
+  }
+
   S time = 0;
   long step = 0;
   S dt = 0;
@@ -115,6 +128,8 @@ struct State {
       const auto xi = particles.x.col(i);
       bool ok = xi.allFinite() && particles.u.col(i).allFinite() && std::isfinite(particles.p[i]);
       for (int d = 0; d < D && ok; ++d) ok = xi[d] >= params.domain_lo[d] && xi[d] <= params.domain_hi[d];
+      if (particles.kind[static_cast<std::size_t>(i)] == Kind::Fluid)
+        for (int d = 0; d < D && ok; ++d) ok = xi[d] >= params.fluid_lo[d] && xi[d] <= params.fluid_hi[d];
       if (!ok) bad = std::min(bad, i);
     }
     if (bad == n) return;
@@ -124,6 +139,9 @@ struct State {
     if (!xi.allFinite() || !particles.u.col(bad).allFinite() || !std::isfinite(particles.p[bad]))
       m << "non-finite value at " << where(i) << ": x = (" << xi.transpose() << ") m, u = ("
         << particles.u.col(bad).transpose() << ") m/s, p = " << particles.p[bad] << " Pa";
+    else if ((xi.array() >= params.domain_lo.array()).all() && (xi.array() <= params.domain_hi.array()).all())
+      m << "fluid particle inside or behind a wall layer at " << where(i) << ": x = (" << xi.transpose()
+        << ") m, the fluid region is [(" << params.fluid_lo.transpose() << "), (" << params.fluid_hi.transpose() << ")] m";
     else
       m << "particle left the domain at " << where(i) << ": x = (" << xi.transpose() << ") m, domain [("
         << params.domain_lo.transpose() << "), (" << params.domain_hi.transpose() << ")] m";
@@ -154,6 +172,13 @@ struct State {
     search.neighbor_list(particles.x, list_radius(), list);
     x_at_list = particles.x;
     ++list_builds;
+  }
+
+  /// After a restore: rebuilds the neighbour list from the positions of the
+  /// last build, exactly as it was then.
+  void rebuild_list_at_saved_positions() {
+    search.build(x_at_list);
+    search.neighbor_list(x_at_list, list_radius(), list);
   }
 
  private:
