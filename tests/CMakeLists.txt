@@ -85,3 +85,19 @@ add_test(NAME martin_moyce_n2_2_a20_check
   COMMAND ${Python3_EXECUTABLE} ${_val}/check_martin_moyce.py validate ${_out}/mm_n2_2_a20 2 0.12)
 set_tests_properties(martin_moyce_n2_2_a20_run PROPERTIES FIXTURES_SETUP mm_a20 LABELS validation)
 set_tests_properties(martin_moyce_n2_2_a20_check PROPERTIES FIXTURES_REQUIRED mm_a20 LABELS validation)
+
+# The full validation report (about 30 min on 2 cores): every case at its
+# validation resolution, plots and report.md, then the metrics against the
+# bounds measured on this project's machine plus the margin in bounds.json.
+add_test(NAME validation_report_run
+  COMMAND ${Python3_EXECUTABLE} ${_val}/run_all.py --bin $<TARGET_FILE_DIR:zhou> --out ${_out}/validation)
+add_test(NAME validation_report_bounds
+  COMMAND ${Python3_EXECUTABLE} ${_val}/check_bounds.py ${_out}/validation/metrics.json)
+set_tests_properties(validation_report_run PROPERTIES FIXTURES_SETUP val_report LABELS validation TIMEOUT 7200)
+set_tests_properties(validation_report_bounds PROPERTIES FIXTURES_REQUIRED val_report LABELS validation)
+
+# Restart bit-identity, determinism across runs and thread counts, damaged
+# checkpoints, and SIGINT/SIGTERM handling (hydrostatic example).
+add_test(NAME robustness_restart_determinism_signals
+  COMMAND ${Python3_EXECUTABLE} ${_val}/check_robustness.py $<TARGET_FILE:hydrostatic> ${_out}/robustness)
+set_tests_properties(robustness_restart_determinism_signals PROPERTIES LABELS robustness RUN_SERIAL TRUE)

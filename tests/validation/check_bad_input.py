@@ -28,6 +28,9 @@ cases = [
     (["--threads", "-2"], ["--threads", "[0, inf)"]),
     (["--threads", "1.5"], ["--threads"]),
     (["--out", os.path.join(blocked, "sub")], ["--out", "cannot create"]),
+    (["--dx", "0.00001"], ["--dx = 1e-05 would need about", "GiB of memory available"]),
+    (["--checkpoint-every", "-1"], ["--checkpoint-every"]),
+    (["--restart", os.path.join(work, "no_such_checkpoint.mpsc")], ["--restart", "no_such_checkpoint"]),
 ]
 if os.path.basename(exe) == "dam_break":
     cases += [

@@ -31,6 +31,7 @@ ap.add_argument("--out", required=True)
 ap.add_argument("--quick", action="store_true")
 ap.add_argument("--only", default="martin_moyce,janosi,larocque,zhou")
 ap.add_argument("--threads", type=int, default=0)
+ap.add_argument("--reuse", action="store_true", help="reuse completed runs already in --out (recompute metrics, plots)")
 args = ap.parse_args()
 os.makedirs(args.out, exist_ok=True)
 only = args.only.split(",")
@@ -41,9 +42,11 @@ t_start = time.time()
 def run(exe, name, *flags):
     out = os.path.join(args.out, "runs", name)
     cmd = [os.path.join(args.bin, exe), "--out", out, "--threads", str(args.threads)] + [str(f) for f in flags]
-    print("run:", " ".join(cmd), flush=True)
-    subprocess.run(cmd, check=True, stderr=subprocess.DEVNULL if args.quick else None)
-    r = json.load(open(os.path.join(out, "run.json")))
+    done = os.path.join(out, "run.json")
+    if not (args.reuse and os.path.exists(done) and json.load(open(done))["status"] == "completed"):
+        print("run:", " ".join(cmd), flush=True)
+        subprocess.run(cmd, check=True, stderr=subprocess.DEVNULL if args.quick else None)
+    r = json.load(open(done))
     assert r["status"] == "completed" and r["fluid_particles_conserved"], (name, r["status"])
     return out, r
 
@@ -78,8 +81,8 @@ if "martin_moyce" in only:
             p = mpsval.read_csv(os.path.join(out, "probes.csv"))
             ez, eh = mpsval.martin_moyce_errors(p, n2)
             case = "Martin & Moyce n2=%d" % n2
-            row(case, "Z error, l0=%.5f m" % l0, ez, r, "mean |Z_sim - Z_exp| / Z_exp over the table's T")
-            row(case, "H error, l0=%.5f m" % l0, eh, r, "mean |H_sim - H_exp| / H_exp over tau in [0.5, 3]")
+            row(case, "Z error, l0=%.5f m" % l0, ez, r, "mean of abs(Z_sim - Z_exp)/Z_exp over the table's T")
+            row(case, "H error, l0=%.5f m" % l0, eh, r, "mean of abs(H_sim - H_exp)/H_exp over tau in [0.5, 3]")
             lab = "WC-MPS, l0 = %.2f mm (%d particles)" % (l0 * 1e3, r["particles"]["total"])
             ax[0].plot(p["T"], p["Z"], label=lab)
             ax[1].plot(p["tau"], p["H"], label=lab)
@@ -219,17 +222,25 @@ if "zhou" in only:
                 "sqrt(mean (h_sim - h_exp)^2) over the recorded window, t = t_raw - 3.42 s")
         ps = p["P1_Pa"] / (RHO * G * H)
         ts = tsim * math.sqrt(G / H)
-        k = int(np.argmax(ps))
-        row(case, "P1 peak p/(rho g H)", float(ps[k]), r, "max of the sensor's mean wall pressure")
-        row(case, "P1 peak time t*", float(ts[k]), r, "t* = t sqrt(g/H); experiment peak %.3f at %.2f" % (
-            p1["pstar"].max(), p1["tstar"][np.argmax(p1["pstar"])]))
+        # Peaks of the 20 ms moving average (raw WC-MPS pressure is noisy): the
+        # impact peak, t* in [2, 4.5], and the second peak, t* in [5, 6.5].
+        dt = float(np.median(np.diff(tsim)))
+        w = max(1, int(round(0.02 / dt)))
+        smooth = np.convolve(p["P1_Pa"], np.ones(w) / w, mode="same")
+        pss = smooth / (RHO * G * H)
+        for label, lo, hi in (("impact", 2.0, 4.5), ("second", 5.0, 6.5)):
+            sel_s, sel_e = (ts >= lo) & (ts <= hi), (p1["tstar"] >= lo) & (p1["tstar"] <= hi)
+            if not sel_s.any():
+                continue
+            k = int(np.argmax(np.where(sel_s, pss, -np.inf)))
+            ke = int(np.argmax(np.where(sel_e, p1["pstar"], -np.inf)))
+            row(case, "P1 %s peak p/(rho g H)" % label, float(pss[k]), r,
+                "max of the 20 ms average over t* in [%g, %g]; experiment %.3f" % (lo, hi, p1["pstar"][ke]))
+            row(case, "P1 %s peak time t*" % label, float(ts[k]), r, "t* = t sqrt(g/H); experiment %.2f" % p1["tstar"][ke])
         m = (p1["tstar"] >= 2) & (p1["tstar"] <= 7) & (p1["tstar"] <= ts[-1])
         row(case, "P1 RMS error of p/(rho g H), t* in [2, 7]", mpsval.rms_error(ts, ps, p1["tstar"][m], p1["pstar"][m]),
             r, "sqrt(mean (p*_sim - p*_exp)^2)")
         # Noise: RMS of P1 minus its 20 ms centred moving average, after impact.
-        dt = float(np.median(np.diff(tsim)))
-        w = max(1, int(round(0.02 / dt)))
-        smooth = np.convolve(p["P1_Pa"], np.ones(w) / w, mode="same")
         after = tsim > 0.6
         row(case, "P1 noise [Pa]", float(np.sqrt(np.mean((p["P1_Pa"][after] - smooth[after]) ** 2))), r,
             "RMS of P1 minus its 20 ms moving average, t > 0.6 s")

@@ -56,36 +56,41 @@ struct Particles {
   }
 
   /// Reorders every field by one permutation: new particle i = old particle order[i].
+  /// Uses scratch buffers kept between calls, so a run that reorders
+  /// periodically does not allocate.
   void permute(const std::vector<Index>& order) {
     if (order.size() != size()) throw InvalidArgument("Particles::permute: permutation size differs from particle count");
     permute_columns(x, order);
     permute_columns(u, order);
     permute_rows(p, order);
     permute_rows(n, order);
-    permute_vector(kind, order);
-    permute_vector(motion, order);
-    permute_vector(id, order);
+    permute_vector(kind, tmp_kind_, order);
+    permute_vector(motion, tmp_u8_, order);
+    permute_vector(id, tmp_id_, order);
   }
 
  private:
-  template <class M>
-  static void permute_columns(M& m, const std::vector<Index>& order) {
-    M tmp(m.rows(), m.cols());
-    for (std::size_t i = 0; i < order.size(); ++i) tmp.col(static_cast<Eigen::Index>(i)) = m.col(order[i]);
-    m.swap(tmp);
+  void permute_columns(VecField<D, S>& m, const std::vector<Index>& order) {
+    tmp_vec_.resize(D, m.cols());
+    for (std::size_t i = 0; i < order.size(); ++i) tmp_vec_.col(static_cast<Eigen::Index>(i)) = m.col(order[i]);
+    m.swap(tmp_vec_);
   }
-  template <class A>
-  static void permute_rows(A& a, const std::vector<Index>& order) {
-    A tmp(a.size());
-    for (std::size_t i = 0; i < order.size(); ++i) tmp[static_cast<Eigen::Index>(i)] = a[order[i]];
-    a.swap(tmp);
+  void permute_rows(ScalarField<S>& a, const std::vector<Index>& order) {
+    tmp_scalar_.resize(a.size());
+    for (std::size_t i = 0; i < order.size(); ++i) tmp_scalar_[static_cast<Eigen::Index>(i)] = a[order[i]];
+    a.swap(tmp_scalar_);
   }
   template <class T>
-  static void permute_vector(std::vector<T>& v, const std::vector<Index>& order) {
-    std::vector<T> tmp(v.size());
+  static void permute_vector(std::vector<T>& v, std::vector<T>& tmp, const std::vector<Index>& order) {
+    tmp.resize(v.size());
     for (std::size_t i = 0; i < order.size(); ++i) tmp[i] = v[order[i]];
     v.swap(tmp);
   }
+  VecField<D, S> tmp_vec_;
+  ScalarField<S> tmp_scalar_;
+  std::vector<Kind> tmp_kind_;
+  std::vector<std::uint8_t> tmp_u8_;
+  std::vector<std::int64_t> tmp_id_;
 };
 
 }  // namespace mps

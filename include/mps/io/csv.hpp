@@ -32,7 +32,8 @@ class CsvWriter {
       if (old && std::getline(old, line)) {
         if (line != header) throw InvalidArgument("cannot resume " + path_.string() + ": its columns differ");
         while (std::getline(old, line))
-          if (!line.empty() && std::stod(line.substr(0, line.find(','))) <= resume_until) kept.push_back(line);
+          if (!line.empty() && std::stod(line.substr(0, line.find(','))) <= resume_until * (1 + 1e-8) + 1e-12)
+            kept.push_back(line);  // times are printed with 10 digits
       }
     }
     out_.open(temp_, std::ios::out | std::ios::trunc);

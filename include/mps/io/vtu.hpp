@@ -101,7 +101,8 @@ void write_vtu(const std::filesystem::path& path, const Particles<D, S>& p, S n0
 class VtuSeries {
  public:
   /// With `resume_until`, the frames of an existing series at times <=
-  /// resume_until are kept and numbering continues after them.
+  /// resume_until (to the 9 digits the .pvd holds) are kept and numbering
+  /// continues after them.
   VtuSeries(std::filesystem::path folder, std::string name, double resume_until = -1)
       : folder_(std::move(folder)), name_(std::move(name)) {
     if (resume_until < 0) return;
@@ -112,7 +113,7 @@ class VtuSeries {
       if (t == std::string::npos || f == std::string::npos) continue;
       const double time = std::stod(line.substr(t + 10));
       const auto end = line.find('"', f + 6);
-      if (time <= resume_until) frames_.push_back({time, line.substr(f + 6, end - f - 6)});
+      if (time <= resume_until * (1 + 1e-8) + 1e-12) frames_.push_back({time, line.substr(f + 6, end - f - 6)});
     }
   }
 

@@ -183,10 +183,11 @@ struct State {
 
  private:
   void permute_workspace(const std::vector<Index>& order) {
-    ScalarField<S> nu(nu_t.size());
-    for (std::size_t i = 0; i < order.size(); ++i) nu[static_cast<Eigen::Index>(i)] = nu_t[order[i]];
-    nu_t.swap(nu);
+    nu_scratch_.resize(nu_t.size());
+    for (std::size_t i = 0; i < order.size(); ++i) nu_scratch_[static_cast<Eigen::Index>(i)] = nu_t[order[i]];
+    nu_t.swap(nu_scratch_);
   }
+  ScalarField<S> nu_scratch_;
 };
 
 }  // namespace mps::solver

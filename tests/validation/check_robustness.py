@@ -1,0 +1,114 @@
+"""Restart, determinism and interrupt checks on a running example.
+usage: check_robustness.py EXECUTABLE WORK_DIR
+ 1. restart: a run to 2T straight and a run to T + restart + T give a
+    bit-identical final state (checkpoint bytes), probes and last VTU frame.
+ 2. determinism: the same input and thread count give identical files; 1 and
+    2 threads give probes equal to round-off (here: identical, as every sum is
+    per particle in a fixed neighbour order).
+ 3. damaged checkpoints are refused: truncated, corrupted, wrong version.
+ 4. SIGINT / SIGTERM: exit 128 + signal, a final checkpoint that restarts, a
+    last frame that meshio reads, and no half-written (.part) file."""
+import filecmp
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import meshio
+
+exe, work = sys.argv[1], sys.argv[2]
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+base = ["--dx", "0.05", "--probe-every", "0.01"]
+failures = []
+
+
+def run(out, *extra, expect=0, threads=1):
+    r = subprocess.run([exe, "--out", os.path.join(work, out), "--threads", str(threads)] + base + list(extra),
+                       capture_output=True, text=True, timeout=300)
+    if r.returncode != expect:
+        failures.append("%s: exit %d (expected %d): %s" % (out, r.returncode, expect, r.stderr.strip()[-300:]))
+    return r
+
+
+def same(a, b, what):
+    if not filecmp.cmp(os.path.join(work, a), os.path.join(work, b), shallow=False):
+        failures.append("%s differ: %s vs %s" % (what, a, b))
+
+
+# 1. restart
+run("straight", "--end-time", "0.4", "--checkpoint-every", "0.2", "--vtu-every", "0.1")
+run("first", "--end-time", "0.2", "--checkpoint-every", "0.2", "--vtu-every", "0.1")
+shutil.copytree(os.path.join(work, "first"), os.path.join(work, "resumed"))
+run("resumed", "--end-time", "0.4", "--checkpoint-every", "0.2", "--vtu-every", "0.1",
+    "--restart", os.path.join(work, "resumed", "checkpoint.mpsc"))
+same("straight/checkpoint.mpsc", "resumed/checkpoint.mpsc", "final states")
+same("straight/probes.csv", "resumed/probes.csv", "probes")
+same("straight/frames.pvd", "resumed/frames.pvd", "frame series")
+same("straight/frames_000004.vtu", "resumed/frames_000004.vtu", "last frames")
+
+# 2. determinism
+run("again", "--end-time", "0.4", "--checkpoint-every", "0.2", "--vtu-every", "0.1")
+same("straight/probes.csv", "again/probes.csv", "repeated probes")
+same("straight/checkpoint.mpsc", "again/checkpoint.mpsc", "repeated final states")
+run("two_threads", "--end-time", "0.4", threads=2)
+a = [l.split(",") for l in open(os.path.join(work, "straight", "probes.csv"))][1:]
+b = [l.split(",") for l in open(os.path.join(work, "two_threads", "probes.csv"))][1:]
+worst = max(abs(float(x) - float(y)) / max(1.0, abs(float(x))) for ra, rb in zip(a, b) for x, y in zip(ra, rb))
+if len(a) != len(b) or worst > 1e-10:
+    failures.append("1 vs 2 threads: %d vs %d rows, worst relative difference %g" % (len(a), len(b), worst))
+print("1 vs 2 threads: worst relative difference %g" % worst)
+
+# 3. damaged checkpoints
+good = open(os.path.join(work, "first", "checkpoint.mpsc"), "rb").read()
+for name, data, words in (("truncated", good[: len(good) // 2], "truncated"),
+                          ("corrupted", good[:500] + bytes([good[500] ^ 0xFF]) + good[501:], "corrupted"),
+                          ("version", good[:8] + (99).to_bytes(4, "little") + good[12:], "version 99")):
+    path = os.path.join(work, name + ".mpsc")
+    open(path, "wb").write(data)
+    r = run("bad_" + name, "--end-time", "0.4", "--restart", path, expect=2)
+    if words not in r.stderr:
+        failures.append("%s checkpoint: message lacks %r: %s" % (name, words, r.stderr.strip()[-200:]))
+    else:
+        print("refused %s checkpoint: %s" % (name, r.stderr.strip().splitlines()[-1]))
+r = run("bad_end", "--end-time", "0.1", "--restart", os.path.join(work, "first", "checkpoint.mpsc"), expect=2)
+if "is not after the restart time" not in r.stderr:
+    failures.append("end time before restart: %s" % r.stderr.strip()[-200:])
+
+# 4. signals
+import xml.etree.ElementTree as ET  # noqa: E402
+
+for sig in (signal.SIGINT, signal.SIGTERM):
+    out = os.path.join(work, "signal_%d" % sig)
+    argv = [exe, "--out", out, "--threads", "1", "--dx", "0.02", "--vtu-every", "0.5"]
+    p = subprocess.Popen(argv + ["--end-time", "100"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 60
+    while time.time() < deadline and not os.path.exists(os.path.join(out, "frames.pvd")):
+        time.sleep(0.1)
+    time.sleep(0.5)
+    p.send_signal(sig)
+    _, err = p.communicate(timeout=60)
+    if p.returncode != 128 + sig:
+        failures.append("signal %d: exit %d, expected %d: %s" % (sig, p.returncode, 128 + sig, err[-300:]))
+        continue
+    parts = [f for f in os.listdir(out) if f.endswith(".part")]
+    if parts:
+        failures.append("signal %d left %s" % (sig, parts))
+    last = ET.parse(os.path.join(out, "frames.pvd")).getroot().findall("./Collection/DataSet")[-1].get("file")
+    m = meshio.read(os.path.join(out, last))
+    t_stop = float(open(os.path.join(out, "probes.csv")).read().splitlines()[-1].split(",")[0])
+    print("signal %d: exit %d, last frame %s with %d points, checkpoint %d bytes" % (
+        sig, p.returncode, last, len(m.points), os.path.getsize(os.path.join(out, "checkpoint.mpsc"))))
+    # The interrupted run resumes from its final checkpoint.
+    r = subprocess.run(argv + ["--end-time", str(t_stop + 0.02), "--restart", os.path.join(out, "checkpoint.mpsc")],
+                       capture_output=True, text=True, timeout=120)
+    if r.returncode != 0:
+        failures.append("restart after signal %d failed: %s" % (sig, r.stderr[-300:]))
+    else:
+        print("resumed the interrupted run from t = %.4f s" % t_stop)
+
+for f in failures:
+    print("FAIL", f)
+sys.exit(1 if failures else 0)
