@@ -10,7 +10,9 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <algorithm>
 #include <random>
+#include <vector>
 
 #include "mps/neighbors/cell_list.hpp"
 
@@ -125,6 +127,19 @@ void sweep(benchmark::internal::Benchmark* b) {
 }
 
 }  // namespace
+
+// Memory bandwidth of this machine (one thread): copy of a 256 MiB array, to
+// set the rebuild times against the floor (bytes moved / bandwidth).
+void CopyBandwidth(benchmark::State& st) {
+  std::vector<double> a(std::size_t(32) << 20, 1.0), b(a.size());
+  for (auto _ : st) {
+    std::copy(a.begin(), a.end(), b.begin());
+    benchmark::DoNotOptimize(b.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetBytesProcessed(std::int64_t(st.iterations()) * std::int64_t(2 * a.size() * sizeof(double)));
+}
+BENCHMARK(CopyBandwidth)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK(Build<2>)->Apply(sweep);
 BENCHMARK(Build<3>)->Apply(sweep);
