@@ -106,6 +106,16 @@ class CellList {
   /// candidates of a point in that cell; includes the point itself).
   template <class F>
   void for_each_candidate(Index c, F&& f) const {
+    for_each_range(c, [&](Index b, Index e) {
+      for (Index k = b; k < e; ++k) f(sorted_[k]);
+    });
+  }
+
+  /// Calls f(begin, end) for each run [begin, end) of cell_order() that holds
+  /// the candidates around cell `c`: one run per stencil row, because the three
+  /// cells of a row are adjacent in row-major order.
+  template <class F>
+  void for_each_range(Index c, F&& f) const {
     std::array<Index, D> cc;
     Index rest = c;
     for (int d = 0; d < D; ++d) {
@@ -114,10 +124,7 @@ class CellList {
     }
     const Index x_lo = cc[0] > 0 ? cc[0] - 1 : 0;
     const Index x_hi = std::min<Index>(cc[0] + 1, dims_[0] - 1);
-    auto row = [&](Index base) {
-      const Index b = cell_start_[base + x_lo], e = cell_start_[base + x_hi + 1];
-      for (Index k = b; k < e; ++k) f(sorted_[k]);
-    };
+    auto row = [&](Index base) { f(cell_start_[base + x_lo], cell_start_[base + x_hi + 1]); };
     const Index y_lo = cc[1] > 0 ? cc[1] - 1 : 0, y_hi = std::min<Index>(cc[1] + 1, dims_[1] - 1);
     if constexpr (D == 2) {
       for (Index y = y_lo; y <= y_hi; ++y) row(y * dims_[0]);
@@ -155,14 +162,22 @@ class CellList {
       const std::size_t b = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
       const std::size_t e = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
       auto& buf = local_[static_cast<std::size_t>(t)];
-      buf.clear();
+      std::size_t used = 0;
       for (std::size_t i = b; i < e; ++i) {
         const Point xi = x.col(static_cast<Eigen::Index>(i));
-        const auto before = buf.size();
-        for_each_candidate(cell_of_[i], [&](Index j) {
-          if (j != i && (x.col(j) - xi).squaredNorm() < r2) buf.push_back(j);
+        const std::size_t before = used;
+        // Branch-free filter: every candidate is written, the cursor only
+        // advances for a real neighbour (half the time of a branch per pair).
+        for_each_range(cell_of_[i], [&](Index rb, Index re_) {
+          if (buf.size() < used + (re_ - rb)) buf.resize(2 * (used + (re_ - rb)) + 64);
+          Index* out_ptr = buf.data();
+          for (Index k = rb; k < re_; ++k) {
+            const Index j = sorted_[k];
+            out_ptr[used] = j;
+            used += static_cast<std::size_t>(((x.col(j) - xi).squaredNorm() < r2) & (j != i));
+          }
         });
-        out.offset[i + 1] = static_cast<Index>(buf.size() - before);  // count for now
+        out.offset[i + 1] = static_cast<Index>(used - before);  // count for now
       }
 #pragma omp barrier
 #pragma omp single
@@ -176,7 +191,7 @@ class CellList {
         }
         if (!overflow) out.index.resize(total);
       }
-      if (!overflow && b < e) std::copy(buf.begin(), buf.end(), out.index.begin() + out.offset[b]);
+      if (!overflow && b < e) std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(used), out.index.begin() + out.offset[b]);
     }
     if (overflow) throw InvalidArgument("CellList::neighbor_list: more than 2^32 pairs; reduce N or the radius");
   }
