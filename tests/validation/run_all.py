@@ -39,6 +39,9 @@ metrics, tables = {}, {}
 t_start = time.time()
 
 
+run_seconds = {}
+
+
 def run(exe, name, *flags):
     out = os.path.join(args.out, "runs", name)
     cmd = [os.path.join(args.bin, exe), "--out", out, "--threads", str(args.threads)] + [str(f) for f in flags]
@@ -47,6 +50,7 @@ def run(exe, name, *flags):
         print("run:", " ".join(cmd), flush=True)
         subprocess.run(cmd, check=True, stderr=subprocess.DEVNULL if args.quick else None)
     r = json.load(open(done))
+    run_seconds[name] = r["wall_time_s"]
     assert r["status"] == "completed" and r["fluid_particles_conserved"], (name, r["status"])
     return out, r
 
@@ -271,8 +275,10 @@ if "zhou" in only:
 total = time.time() - t_start
 json.dump(metrics, open(os.path.join(args.out, "metrics.json"), "w"), indent=1)
 with open(os.path.join(args.out, "report.md"), "w") as f:
-    f.write("# mps validation report\n\n%s run, total wall time %.0f s on %d thread(s) (0 = all).\n\n" % (
-        "quick" if args.quick else "full", total, args.threads))
+    f.write("# mps validation report\n\n%s run: %d simulations, %.0f s of solver wall time in all (sum of "
+            "run.json wall_time_s); this invocation took %.0f s%s. Threads: %s.\n\n" % (
+                "quick" if args.quick else "full", len(run_seconds), sum(run_seconds.values()), total,
+                " (runs reused)" if args.reuse else "", args.threads or "all"))
     for case, rows in tables.items():
         f.write("## %s\n\n| metric | value | l0 [m] | particles | wall time [s] | formula |\n|---|---|---|---|---|---|\n" % case)
         for metric, value, l0, n, wall, formula in rows:
