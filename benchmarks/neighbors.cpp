@@ -45,6 +45,15 @@ struct Setup {
   }
 };
 
+// Reorders the points by cell (as the solver does periodically) and rebuilds.
+template <int D>
+void sort_by_cell(mps::VecField<D>& x, mps::neighbors::CellList<D>& cells) {
+  mps::VecField<D> y(D, x.cols());
+  for (Eigen::Index i = 0; i < x.cols(); ++i) y.col(i) = x.col(cells.cell_order()[std::size_t(i)]);
+  x.swap(y);
+  cells.build(x);
+}
+
 void counters(benchmark::State& st, std::size_t n, std::size_t ordered_pairs) {
   st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(n));
   st.counters["pairs"] = double(ordered_pairs / 2);
@@ -71,12 +80,7 @@ void Rebuild(benchmark::State& st) {
   mps::neighbors::CellList<D> cells(s.lo, s.hi, s.re);
   mps::neighbors::NeighborList nl;
   cells.build(s.x);
-  if (Sorted) {
-    mps::VecField<D> y(D, s.x.cols());
-    for (Eigen::Index i = 0; i < s.x.cols(); ++i) y.col(i) = s.x.col(cells.cell_order()[std::size_t(i)]);
-    s.x.swap(y);
-    cells.build(s.x);
-  }
+  if (Sorted) sort_by_cell(s.x, cells);
   cells.neighbor_list(s.x, s.re, nl);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> move(-0.01, 0.01);
@@ -100,12 +104,7 @@ void Traverse(benchmark::State& st) {
   mps::neighbors::CellList<D> cells(s.lo, s.hi, s.re);
   mps::neighbors::NeighborList nl;
   cells.build(s.x);
-  if (Sorted) {
-    mps::VecField<D> y(D, s.x.cols());
-    for (Eigen::Index i = 0; i < s.x.cols(); ++i) y.col(i) = s.x.col(cells.cell_order()[std::size_t(i)]);
-    s.x.swap(y);
-    cells.build(s.x);
-  }
+  if (Sorted) sort_by_cell(s.x, cells);
   cells.neighbor_list(s.x, s.re, nl);
   const auto n = std::ptrdiff_t(s.x.cols());
   for (auto _ : st) {

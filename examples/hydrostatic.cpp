@@ -19,17 +19,9 @@ int main(int argc, char** argv) {
     const int threads = app::set_threads(o.threads);
     const mps::geometry::DamBreak<double> tank{
         .tank_length = width, .tank_height = 1.2 * depth, .column_length = width, .column_height = depth};
-    mps::solver::Parameters<2> prm;
-    app::apply(o, prm);
-    prm.expected_max_speed = tank.expected_max_speed();
-    prm.sound_speed = o.c0 > 0 ? o.c0 : 10 * prm.expected_max_speed;
-    const int dummies = mps::boundary::WallAndDummy::dummy_layers(prm.re_over_l0 * o.dx, o.dx);
-    std::tie(prm.domain_lo, prm.domain_hi) = tank.domain(o.dx, dummies);
-    std::tie(prm.fluid_lo, prm.fluid_hi) = tank.fluid_region(o.dx);
-    tank.validate(o.dx);
-    app::check_memory(tank.estimated_particles(o.dx, dummies), "--dx", o.dx);
+    auto prepared = app::prepare_case(o, tank);
     const auto out = app::prepare_output(o.out);
-    mps::Solver<mps::model<2>> sim(tank.build(o.dx, dummies), prm);
+    mps::Solver<mps::model<2>> sim(std::move(prepared.particles), prepared.params);
     using Sim = decltype(sim);
     const double l0 = o.dx;
     auto probe = [l0](const Sim& s) {

@@ -36,18 +36,9 @@ int main(int argc, char** argv) {
                                               .tank_height = 1.5 * height,
                                               .column_length = a,
                                               .column_height = height};
-    mps::solver::Parameters<2> prm;
-    app::apply(o, prm);
-    prm.expected_max_speed = dam.expected_max_speed();
-    prm.sound_speed = o.c0 > 0 ? o.c0 : 10 * prm.expected_max_speed;
-    const int dummies = mps::boundary::WallAndDummy::dummy_layers(prm.re_over_l0 * o.dx, o.dx);
-    std::tie(prm.domain_lo, prm.domain_hi) = dam.domain(o.dx, dummies);
-    std::tie(prm.fluid_lo, prm.fluid_hi) = dam.fluid_region(o.dx);
-    dam.validate(o.dx);
-    app::check_memory(dam.estimated_particles(o.dx, dummies), "--dx", o.dx);
-    auto particles = dam.build(o.dx, dummies);
+    auto prepared = app::prepare_case(o, dam);
     const auto out = app::prepare_output(o.out);
-    mps::Solver<mps::model<2>> sim(std::move(particles), prm);
+    mps::Solver<mps::model<2>> sim(std::move(prepared.particles), prepared.params);
     using Sim = decltype(sim);
     const double l0 = o.dx, g = 9.81;
     auto probe = [=](const Sim& s) {

@@ -201,6 +201,30 @@ mps::io::JsonObject parameters_record(const mps::solver::Parameters<D, S>& p) {
   return o;
 }
 
+/// Parameters and particles of a case built on a DamBreak description: c0 by
+/// the 10 u_max rule unless --c0 is given, domain and fluid region from the
+/// tank, the geometry validated and the memory estimate checked before any
+/// particle is allocated.
+struct PreparedCase {
+  mps::solver::Parameters<2> params;
+  mps::Particles<2> particles;
+};
+
+inline PreparedCase prepare_case(const CommonOptions& o, const mps::geometry::DamBreak<double>& dam) {
+  PreparedCase c;
+  auto& prm = c.params;
+  apply(o, prm);
+  prm.expected_max_speed = dam.expected_max_speed();
+  prm.sound_speed = o.c0 > 0 ? o.c0 : 10 * prm.expected_max_speed;
+  const int dummies = mps::boundary::WallAndDummy::dummy_layers(prm.re_over_l0 * o.dx, o.dx);
+  std::tie(prm.domain_lo, prm.domain_hi) = dam.domain(o.dx, dummies);
+  std::tie(prm.fluid_lo, prm.fluid_hi) = dam.fluid_region(o.dx);
+  dam.validate(o.dx);
+  check_memory(dam.estimated_particles(o.dx, dummies), "--dx", o.dx);
+  c.particles = dam.build(o.dx, dummies);
+  return c;
+}
+
 /// Runs a composed solver to o.end_time with probes, frames and progress, then
 /// writes run.json. `probe` returns one row matching `columns` (first t_s).
 template <class Sim>

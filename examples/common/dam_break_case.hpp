@@ -83,18 +83,9 @@ inline int run_dam_break(const std::string& name, const DamBreakCase& c, const C
     if (y > dam.tank_height)
       throw mps::InvalidArgument("--pressure-sensor: y = " + std::to_string(y) + " m is above the tank walls (" +
                                  std::to_string(dam.tank_height) + " m)");
-  mps::solver::Parameters<2> prm;
-  apply(o, prm);
-  prm.expected_max_speed = dam.expected_max_speed();
-  prm.sound_speed = o.c0 > 0 ? o.c0 : 10 * prm.expected_max_speed;
-  const int dummies = mps::boundary::WallAndDummy::dummy_layers(prm.re_over_l0 * o.dx, o.dx);
-  std::tie(prm.domain_lo, prm.domain_hi) = dam.domain(o.dx, dummies);
-  std::tie(prm.fluid_lo, prm.fluid_hi) = dam.fluid_region(o.dx);
-  dam.validate(o.dx);
-  check_memory(dam.estimated_particles(o.dx, dummies), "--dx", o.dx);
-  auto particles = dam.build(o.dx, dummies);
+  auto prepared = prepare_case(o, dam);
   const auto out = prepare_output(o.out);
-  mps::Solver<mps::model<2>> sim(std::move(particles), prm, dam.moving_walls());
+  mps::Solver<mps::model<2>> sim(std::move(prepared.particles), prepared.params, dam.moving_walls());
   using Sim = decltype(sim);
   const double l0 = o.dx;
 
