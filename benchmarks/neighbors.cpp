@@ -54,6 +54,20 @@ void sort_by_cell(mps::VecField<D>& x, mps::neighbors::CellList<D>& cells) {
   cells.build(x);
 }
 
+// A point set with its cell list and neighbour list built (optionally after
+// sorting the points by cell): the starting state of Rebuild and Traverse.
+template <int D>
+struct Listed : Setup<D> {
+  mps::neighbors::CellList<D> cells;
+  mps::neighbors::NeighborList nl;
+  Listed(const benchmark::State& st, bool sorted)
+      : Setup<D>(std::size_t(st.range(0)), double(st.range(1)) / 10.0), cells(this->lo, this->hi, this->re) {
+    cells.build(this->x);
+    if (sorted) sort_by_cell(this->x, cells);
+    cells.neighbor_list(this->x, this->re, nl);
+  }
+};
+
 void counters(benchmark::State& st, std::size_t n, std::size_t ordered_pairs) {
   st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(n));
   st.counters["pairs"] = double(ordered_pairs / 2);
@@ -76,12 +90,9 @@ void Build(benchmark::State& st) {
 
 template <int D, bool Sorted>
 void Rebuild(benchmark::State& st) {
-  Setup<D> s(std::size_t(st.range(0)), double(st.range(1)) / 10.0);
-  mps::neighbors::CellList<D> cells(s.lo, s.hi, s.re);
-  mps::neighbors::NeighborList nl;
-  cells.build(s.x);
-  if (Sorted) sort_by_cell(s.x, cells);
-  cells.neighbor_list(s.x, s.re, nl);
+  Listed<D> s(st, Sorted);
+  auto& cells = s.cells;
+  auto& nl = s.nl;
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> move(-0.01, 0.01);
   mps::VecField<D> moved = s.x;
@@ -100,12 +111,8 @@ void Rebuild(benchmark::State& st) {
 
 template <int D, bool Sorted>
 void Traverse(benchmark::State& st) {
-  Setup<D> s(std::size_t(st.range(0)), double(st.range(1)) / 10.0);
-  mps::neighbors::CellList<D> cells(s.lo, s.hi, s.re);
-  mps::neighbors::NeighborList nl;
-  cells.build(s.x);
-  if (Sorted) sort_by_cell(s.x, cells);
-  cells.neighbor_list(s.x, s.re, nl);
+  Listed<D> s(st, Sorted);
+  auto& nl = s.nl;
   const auto n = std::ptrdiff_t(s.x.cols());
   for (auto _ : st) {
     double sum = 0;

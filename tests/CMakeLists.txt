@@ -35,56 +35,48 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(_val ${CMAKE_CURRENT_SOURCE_DIR}/validation)
 set(_out ${CMAKE_CURRENT_BINARY_DIR}/runs)
 
-add_test(NAME hydrostatic_vtu_run
-  COMMAND hydrostatic --out ${_out}/hydrostatic_vtu --dx 0.05 --depth 0.5 --end-time 0.05 --vtu-every 0.02)
-add_test(NAME hydrostatic_vtu_read COMMAND ${Python3_EXECUTABLE} ${_val}/check_vtu.py ${_out}/hydrostatic_vtu)
-set_tests_properties(hydrostatic_vtu_run PROPERTIES FIXTURES_SETUP hydro_vtu LABELS io)
-set_tests_properties(hydrostatic_vtu_read PROPERTIES FIXTURES_REQUIRED hydro_vtu LABELS io)
+# A run of an example (--out given here) and a Python check of its output,
+# tied by a fixture: mps_run_and_check(NAME LABEL OUT RUN cmd... CHECK cmd...).
+function(mps_run_and_check name label out)
+  cmake_parse_arguments(PARSE_ARGV 3 arg "" "" "RUN;CHECK")
+  add_test(NAME ${name}_run COMMAND ${arg_RUN} --out ${_out}/${out})
+  add_test(NAME ${name}_check COMMAND ${Python3_EXECUTABLE} ${arg_CHECK})
+  set_tests_properties(${name}_run PROPERTIES FIXTURES_SETUP ${name} LABELS ${label})
+  set_tests_properties(${name}_check PROPERTIES FIXTURES_REQUIRED ${name} LABELS ${label})
+endfunction()
 
-foreach(example hydrostatic martin_moyce)
+mps_run_and_check(hydrostatic_vtu io hydrostatic_vtu
+  RUN hydrostatic --dx 0.05 --depth 0.5 --end-time 0.05 --vtu-every 0.02
+  CHECK ${_val}/check_vtu.py ${_out}/hydrostatic_vtu)
+
+foreach(example hydrostatic martin_moyce dam_break zhou)
   add_test(NAME ${example}_bad_input
     COMMAND ${Python3_EXECUTABLE} ${_val}/check_bad_input.py $<TARGET_FILE:${example}> ${_out}/${example}_bad_input)
   set_tests_properties(${example}_bad_input PROPERTIES LABELS cli)
 endforeach()
 
-add_test(NAME martin_moyce_quick_run
-  COMMAND martin_moyce --out ${_out}/mm_quick --n2 2 --dx 0.005715 --end-time 0.1)
-add_test(NAME martin_moyce_quick_check COMMAND ${Python3_EXECUTABLE} ${_val}/check_martin_moyce.py quick ${_out}/mm_quick)
-set_tests_properties(martin_moyce_quick_run PROPERTIES FIXTURES_SETUP mm_quick LABELS case)
-set_tests_properties(martin_moyce_quick_check PROPERTIES FIXTURES_REQUIRED mm_quick LABELS case)
-
-# Quick versions of the other cases: coarse, short, one physical check each.
+# Quick versions of every case: coarse, short, one physical check each.
+mps_run_and_check(martin_moyce_quick case mm_quick
+  RUN martin_moyce --n2 2 --dx 0.005715 --end-time 0.1
+  CHECK ${_val}/check_martin_moyce.py quick ${_out}/mm_quick)
 function(mps_case_test name check)
-  add_test(NAME ${name}_quick_run COMMAND ${ARGN} --out ${_out}/${name}_quick)
-  add_test(NAME ${name}_quick_check COMMAND ${Python3_EXECUTABLE} ${_val}/check_case.py ${check} ${_out}/${name}_quick)
-  set_tests_properties(${name}_quick_run PROPERTIES FIXTURES_SETUP ${name}_q LABELS case)
-  set_tests_properties(${name}_quick_check PROPERTIES FIXTURES_REQUIRED ${name}_q LABELS case)
+  mps_run_and_check(${name}_quick case ${name}_quick RUN ${ARGN}
+    CHECK ${_val}/check_case.py ${check} ${_out}/${name}_quick)
 endfunction()
 mps_case_test(janosi front janosi_wet_bed --dx 0.01 --end-time 0.25)
 mps_case_test(janosi_no_gate front janosi_wet_bed --dx 0.01 --end-time 0.25 --no-gate --downstream-depth 0.018)
 mps_case_test(larocque front larocque --dx 0.03 --end-time 0.5)
 mps_case_test(zhou zhou zhou --dx 0.03 --end-time 1.2)
-add_test(NAME dam_break_quick_run COMMAND dam_break --out ${_out}/dam_break_quick --dx 0.02 --end-time 0.1
-  --tank-length 1 --tank-height 0.5 --column-length 0.3 --column-height 0.3 --gauge 0.5 --gauge 0.2
-  --pressure-sensor 0.05)
-add_test(NAME dam_break_quick_check COMMAND ${Python3_EXECUTABLE} ${_val}/check_case.py columns
-  ${_out}/dam_break_quick t_s front_m gauge1_m gauge2_m pressure1_Pa)
-set_tests_properties(dam_break_quick_run PROPERTIES FIXTURES_SETUP dam_break_q LABELS case)
-set_tests_properties(dam_break_quick_check PROPERTIES FIXTURES_REQUIRED dam_break_q LABELS case)
-foreach(example dam_break zhou)
-  add_test(NAME ${example}_bad_input
-    COMMAND ${Python3_EXECUTABLE} ${_val}/check_bad_input.py $<TARGET_FILE:${example}> ${_out}/${example}_bad_input)
-  set_tests_properties(${example}_bad_input PROPERTIES LABELS cli)
-endforeach()
+mps_run_and_check(dam_break_quick case dam_break_quick
+  RUN dam_break --dx 0.02 --end-time 0.1 --tank-length 1 --tank-height 0.5 --column-length 0.3
+      --column-height 0.3 --gauge 0.5 --gauge 0.2 --pressure-sensor 0.05
+  CHECK ${_val}/check_case.py columns ${_out}/dam_break_quick t_s front_m gauge1_m gauge2_m pressure1_Pa)
 
 # Validation (label `validation`, not in the default run): a/20 against the
 # tables; the bound 0.12 is the issue's acceptance limit.
-add_test(NAME martin_moyce_n2_2_a20_run
-  COMMAND martin_moyce --out ${_out}/mm_n2_2_a20 --n2 2 --dx 0.0028575 --end-time 0.3)
-add_test(NAME martin_moyce_n2_2_a20_check
-  COMMAND ${Python3_EXECUTABLE} ${_val}/check_martin_moyce.py validate ${_out}/mm_n2_2_a20 2 0.12)
-set_tests_properties(martin_moyce_n2_2_a20_run PROPERTIES FIXTURES_SETUP mm_a20 LABELS validation)
-set_tests_properties(martin_moyce_n2_2_a20_check PROPERTIES FIXTURES_REQUIRED mm_a20 LABELS validation)
+mps_run_and_check(martin_moyce_n2_2_a20 validation mm_n2_2_a20
+  RUN martin_moyce --n2 2 --dx 0.0028575 --end-time 0.3
+  CHECK ${_val}/check_martin_moyce.py validate ${_out}/mm_n2_2_a20 2 0.12)
 
 # The full validation report (about 30 min on 2 cores): every case at its
 # validation resolution, plots and report.md, then the metrics against the
