@@ -1,4 +1,4 @@
-// Whole WC-MPS step on a 2D dam break (Zhou-like tank: 3.22 m, column
+// Whole WC-MPS step (the default model) on a 2D dam break (Zhou-like tank: 3.22 m, column
 // 1.2 m x 0.6 m) of about 1e4, 1e5 and 1e6 particles, at re/l0 = 2.1 and 3.1.
 // Each benchmark iteration is one time step, after 20 warm-up steps.
 // Counters: particle-steps/s (items/s), seconds per step of every pass,
@@ -44,15 +44,12 @@ static void Step(benchmark::State& st) {
   const double l0 = 0.6 / std::round(0.6 / std::sqrt(0.72 / target));  // ~target fluid particles
   const mps::geometry::DamBreak<double> dam{.tank_length = 3.22, .tank_height = 1.0, .column_length = 1.2,
                                             .column_height = 0.6};
-  mps::solver::Parameters<2> p;
+  mps::Parameters<mps::model<2>> p;
   p.spacing = l0;
   p.re_over_l0 = ratio;
-  p.expected_max_speed = dam.expected_max_speed();
-  p.sound_speed = 10 * p.expected_max_speed;
-  const int dummies = mps::boundary::WallAndDummy::dummy_layers(ratio * l0, l0);
-  std::tie(p.domain_lo, p.domain_hi) = dam.domain(l0, dummies);
   const long rss0 = rss_bytes();
-  mps::Solver<mps::model<2>> sim(dam.build(l0, dummies), p);
+  auto particles = dam.prepare(p);
+  mps::Solver<mps::model<2>> sim(std::move(particles), p);
   for (int k = 0; k < 20; ++k) sim.step();
   const long rss1 = rss_bytes();
   const auto n = double(sim.particles().size());

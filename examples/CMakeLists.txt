@@ -4,3 +4,8 @@ foreach(example hydrostatic martin_moyce dam_break janosi_wet_bed larocque zhou)
   target_include_directories(${example} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   mps_project_target(${example})
 endforeach()
+
+# The plain API, no CLI11: Solver, every, run_until with a swapped component.
+add_executable(plain_api plain_api.cpp)
+target_link_libraries(plain_api PRIVATE mps::mps)
+mps_project_target(plain_api)

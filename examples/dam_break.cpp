@@ -10,10 +10,12 @@
 
 int main(int argc, char** argv) {
   CLI::App cli("mps dam_break: a dam break in a rectangular tank, from flags (WC-MPS)");
-  app::CommonOptions o{.out = "out/dam_break", .dx = 0.01, .end_time = 1.0};
+  app::Params prm;
+  prm.spacing = 0.01;
+  mps::harness::RunOptions o{.out = "out/dam_break", .end_time = 1.0};
   app::DamBreakCase c;
   c.dam = {.tank_length = 2.0, .tank_height = 0.6, .column_length = 0.5, .column_height = 0.4};
-  add_common_flags(cli, o);
+  app::add_flags(cli, prm, o);
   add_dam_break_flags(cli, c);
-  return app::guarded_main(cli, argc, argv, [&] { return app::run_dam_break("dam_break", c, o); });
+  return mps::harness::main(cli, argc, argv, [&] { return app::run_dam_break("dam_break", c, prm, o); });
 }

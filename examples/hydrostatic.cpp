@@ -6,25 +6,25 @@
 // probes.csv: t_s, p_bed_Pa (mean pressure of the fluid particles in the
 // lowest fluid row), mean_speed_m_s (mean speed of all fluid particles).
 
-#include "common/app.hpp"
+#include "common/case.hpp"
 
 int main(int argc, char** argv) {
   CLI::App cli("mps hydrostatic: still water in a 1 m wide tank (WC-MPS)");
-  app::CommonOptions o{.out = "out/hydrostatic", .dx = 0.01, .end_time = 2.0};
+  app::Params prm;
+  prm.spacing = 0.01;
+  mps::harness::RunOptions o{.out = "out/hydrostatic", .end_time = 2.0};
   double width = 1.0, depth = 0.5;
-  add_common_flags(cli, o);
-  cli.add_option("--width", width, "tank inner width [m]")->check(app::positive("m"))->capture_default_str();
-  cli.add_option("--depth", depth, "water depth H [m]")->check(app::positive("m"))->capture_default_str();
-  return app::guarded_main(cli, argc, argv, [&] {
-    const int threads = app::set_threads(o.threads);
+  app::add_flags(cli, prm, o);
+  cli.add_option("--width", width, "tank inner width [m]")->check(mps::harness::positive("m"))->capture_default_str();
+  cli.add_option("--depth", depth, "water depth H [m]")->check(mps::harness::positive("m"))->capture_default_str();
+  return mps::harness::main(cli, argc, argv, [&] {
     const mps::geometry::DamBreak<double> tank{
         .tank_length = width, .tank_height = 1.2 * depth, .column_length = width, .column_height = depth};
-    auto prepared = app::prepare_case(o, tank);
-    const auto out = app::prepare_output(o.out);
-    mps::Solver<mps::model<2>> sim(std::move(prepared.particles), prepared.params);
-    using Sim = decltype(sim);
-    const double l0 = o.dx;
-    auto probe = [l0](const Sim& s) {
+    auto particles = app::prepare(prm, tank);  // fills in c0 and the fluid region first
+    app::Sim sim(std::move(particles), prm);
+    app::Run run("hydrostatic", sim, o);
+    const double l0 = prm.spacing;
+    run.probes({"t_s", "p_bed_Pa", "mean_speed_m_s"}, [l0](const app::Sim& s) {
       const auto& P = s.particles();
       double p_sum = 0, speed = 0;
       std::size_t bed = 0, fluid = 0;
@@ -39,10 +39,9 @@ int main(int argc, char** argv) {
         }
       }
       return std::vector<double>{s.time(), bed ? p_sum / double(bed) : 0.0, speed / double(fluid)};
-    };
-    mps::io::JsonObject rec;
-    rec.set("width_m", width).set("depth_m", depth).set("rho_g_H_Pa", 1000 * 9.81 * depth);
-    return app::run<Sim>("hydrostatic", o, sim, {"t_s", "p_bed_Pa", "mean_speed_m_s"}, probe,
-                         o.probe_every > 0 ? o.probe_every : 0.01, rec, threads);
+    }, 0.01);
+    run.record(mps::io::JsonObject().set("width_m", width).set("depth_m", depth).set(
+        "rho_g_H_Pa", prm.eos.density * prm.gravity.norm() * depth));
+    return run.execute();
   });
 }

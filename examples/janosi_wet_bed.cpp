@@ -11,23 +11,25 @@
 
 int main(int argc, char** argv) {
   CLI::App cli("mps janosi_wet_bed: dam break onto a wet bed with a lifted gate, Janosi et al. (2004)");
-  app::CommonOptions o{.out = "out/janosi_wet_bed", .dx = 0.0025, .end_time = 0.6};
+  app::Params prm;
+  prm.spacing = 0.0025;
+  mps::harness::RunOptions o{.out = "out/janosi_wet_bed", .end_time = 0.6};
   app::DamBreakCase c;
   c.dam = {.tank_length = 0.38 + 2.55, .tank_height = 0.25, .column_length = 0.38, .column_height = 0.15,
            .downstream_depth = 0.038, .gate_speed = 1.5};
   c.profile_every = 0.02;
   bool no_gate = false;
-  add_common_flags(cli, o);
+  app::add_flags(cli, prm, o);
   cli.add_option("--downstream-depth", c.dam.downstream_depth, "still water depth downstream [m] (0.038 or 0.018)")
-      ->check(app::positive("m"))
+      ->check(mps::harness::positive("m"))
       ->capture_default_str();
-  cli.add_option("--gate-speed", c.dam.gate_speed, "upward gate speed [m/s]")->check(app::positive("m/s"))->capture_default_str();
+  cli.add_option("--gate-speed", c.dam.gate_speed, "upward gate speed [m/s]")->check(mps::harness::positive("m/s"))->capture_default_str();
   cli.add_flag("--no-gate", no_gate, "remove the gate: instantaneous break");
   cli.add_option("--profile-every", c.profile_every, "free-surface profile interval [s]")
-      ->check(app::positive("s"))
+      ->check(mps::harness::positive("s"))
       ->capture_default_str();
-  return app::guarded_main(cli, argc, argv, [&] {
+  return mps::harness::main(cli, argc, argv, [&] {
     if (no_gate) c.dam.gate_speed = 0;
-    return app::run_dam_break("janosi_wet_bed", c, o);
+    return app::run_dam_break("janosi_wet_bed", c, prm, o);
   });
 }

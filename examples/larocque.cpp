@@ -10,11 +10,13 @@
 
 int main(int argc, char** argv) {
   CLI::App cli("mps larocque: dry-bed dam break, LaRocque et al. (2013)");
-  app::CommonOptions o{.out = "out/larocque", .dx = 0.01, .end_time = 2.0};
+  app::Params prm;
+  prm.spacing = 0.01;
+  mps::harness::RunOptions o{.out = "out/larocque", .end_time = 2.0};
   double h0 = 0.25;
-  add_common_flags(cli, o);
-  cli.add_option("--h0", h0, "reservoir depth [m] (0.25 or 0.35)")->check(app::positive("m"))->capture_default_str();
-  return app::guarded_main(cli, argc, argv, [&] {
+  app::add_flags(cli, prm, o);
+  cli.add_option("--h0", h0, "reservoir depth [m] (0.25 or 0.35)")->check(mps::harness::positive("m"))->capture_default_str();
+  return mps::harness::main(cli, argc, argv, [&] {
     const double gate = 3.37;
     app::DamBreakCase c;
     c.dam = {.tank_length = gate + 3.94, .tank_height = 1.6 * h0, .column_length = gate, .column_height = h0};
@@ -25,6 +27,6 @@ int main(int argc, char** argv) {
     c.gauges = {gate - 0.9, gate - 0.3, gate, gate + 1.0};
     c.gauge_names = {"h_gate_minus_0.9m_m", "h_gate_minus_0.3m_m", "h_gate_m", "h_gate_plus_1m_m"};
     c.default_probe_every = 0.005;
-    return app::run_dam_break("larocque", c, o);
+    return app::run_dam_break("larocque", c, prm, o);
   });
 }

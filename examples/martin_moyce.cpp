@@ -7,49 +7,43 @@
 // column_height_m (water height at the upstream wall), plus the
 // non-dimensional T = t sqrt(n^2 g/a), Z = front/a, tau = t sqrt(g/a),
 // H = height/(n^2 a) of Martin & Moyce's tables.
-// Front: largest x of a fluid particle connected to the bulk through x-gaps
-// <= 2 l0 (droplets beyond a larger gap are ignored), plus l0/2.
-// Column height: same connectivity rule in the strip 0 <= x < 2 l0, plus l0/2.
+// Front: mps::probes::surge_front (droplets beyond a gap > 2 l0 ignored).
+// Column height: mps::probes::water_level in the strip 0 <= x < 2 l0.
 
 #include <cmath>
 
-#include "common/app.hpp"
+#include "common/case.hpp"
 
 int main(int argc, char** argv) {
   CLI::App cli("mps martin_moyce: collapse of a water column on a dry bed, Martin & Moyce (1952)");
-  app::CommonOptions o{.out = "out/martin_moyce", .dx = 0.05715 / 20, .end_time = 0.3};
+  app::Params prm;
+  prm.spacing = 0.05715 / 20;
+  mps::harness::RunOptions o{.out = "out/martin_moyce", .end_time = 0.3};
   int n2 = 2;
-  double a = 0.05715;
-  double tank_length_over_a = 8;
-  add_common_flags(cli, o);
+  double a = 0.05715, tank_length_over_a = 8;
+  app::add_flags(cli, prm, o);
   cli.add_option("--n2", n2, "column height / width: 1 (square) or 2 (2a high)")
       ->check(CLI::IsMember({1, 2}))
       ->capture_default_str();
-  cli.add_option("--a", a, "column width a [m]")->check(app::positive("m"))->capture_default_str();
+  cli.add_option("--a", a, "column width a [m]")->check(mps::harness::positive("m"))->capture_default_str();
   cli.add_option("--tank-length", tank_length_over_a, "tank inner length / a [-]")
       ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
-  return app::guarded_main(cli, argc, argv, [&] {
-    const int threads = app::set_threads(o.threads);
-    const double height = n2 * a;
-    const mps::geometry::DamBreak<double> dam{.tank_length = tank_length_over_a * a,
-                                              .tank_height = 1.5 * height,
-                                              .column_length = a,
-                                              .column_height = height};
-    auto prepared = app::prepare_case(o, dam);
-    const auto out = app::prepare_output(o.out);
-    mps::Solver<mps::model<2>> sim(std::move(prepared.particles), prepared.params);
-    using Sim = decltype(sim);
-    const double l0 = o.dx, g = 9.81;
-    auto probe = [=](const Sim& s) {
+  return mps::harness::main(cli, argc, argv, [&] {
+    const double height = n2 * a, l0 = prm.spacing, g = prm.gravity.norm();
+    const mps::geometry::DamBreak<double> dam{
+        .tank_length = tank_length_over_a * a, .tank_height = 1.5 * height, .column_length = a, .column_height = height};
+    auto particles = app::prepare(prm, dam);  // fills in c0 and the fluid region first
+    app::Sim sim(std::move(particles), prm);
+    app::Run run("martin_moyce", sim, o);
+    run.probes({"t_s", "front_m", "column_height_m", "T", "Z", "tau", "H"}, [=](const app::Sim& s) {
       const double t = s.time();
       const double front = mps::probes::surge_front(s.particles(), l0);
       const double h = mps::probes::water_level(s.particles(), 0.0, 2 * l0, l0);
       return std::vector<double>{t, front, h, t * std::sqrt(n2 * g / a), front / a, t * std::sqrt(g / a), h / height};
-    };
-    mps::io::JsonObject rec;
-    rec.set("n2", n2).set("a_m", a).set("column_height_m", height).set("tank_length_m", dam.tank_length);
-    return app::run<Sim>("martin_moyce", o, sim, {"t_s", "front_m", "column_height_m", "T", "Z", "tau", "H"}, probe,
-                         o.probe_every > 0 ? o.probe_every : 0.002, rec, threads);
+    }, 0.002);
+    run.record(mps::io::JsonObject().set("n2", n2).set("a_m", a).set("column_height_m", height).set(
+        "tank_length_m", dam.tank_length));
+    return run.execute();
   });
 }

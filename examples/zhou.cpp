@@ -11,7 +11,9 @@
 
 int main(int argc, char** argv) {
   CLI::App cli("mps zhou: dam break impacting the downstream wall, Zhou et al. (1999)");
-  app::CommonOptions o{.out = "out/zhou", .dx = 0.01, .end_time = 2.0};
+  app::Params prm;
+  prm.spacing = 0.01;
+  mps::harness::RunOptions o{.out = "out/zhou", .end_time = 2.0};
   app::DamBreakCase c;
   c.dam = {.tank_length = 3.22, .tank_height = 1.0, .column_length = 1.2, .column_height = 0.6};
   c.gauges = {2.725, 2.228};
@@ -21,6 +23,6 @@ int main(int argc, char** argv) {
   c.sensor_diameter = 0.09;
   c.front = false;
   c.default_probe_every = 0.001;
-  add_common_flags(cli, o);
-  return app::guarded_main(cli, argc, argv, [&] { return app::run_dam_break("zhou", c, o); });
+  app::add_flags(cli, prm, o);
+  return mps::harness::main(cli, argc, argv, [&] { return app::run_dam_break("zhou", c, prm, o); });
 }

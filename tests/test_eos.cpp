@@ -1,4 +1,4 @@
-// Equations of state and the time-step rules (SPEC eq. 20-21).
+// Equations of state and the time-step rules (Jafari Nodoushan et al. 2015, eq. 20-21).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -9,7 +9,7 @@
 
 TEMPLATE_TEST_CASE("equation of state: p(n0) = 0 and the inverse round-trips", "[eos]", mps::eos::Tait<>,
                    mps::eos::Linear<>) {
-  static_assert(mps::EquationOfState<TestType>);
+  static_assert(mps::eos::EquationOfState<TestType>);
   const TestType e(1000.0, 20.0);
   CHECK(e.density() == 1000.0);
   CHECK(e.sound_speed() == 20.0);

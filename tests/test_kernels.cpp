@@ -1,4 +1,5 @@
-// Kernel contract and reference quantities n0, lambda (SPEC eq. 3, 4, 10, 11).
+// Kernel contract and reference quantities n0, lambda (Koshizuka & Oka 1996; Jafari
+// Nodoushan et al. 2015, eq. 3, 4, 10, 11).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -44,7 +45,7 @@ std::pair<double, double> by_hand(const K& k, const std::vector<std::pair<int, i
 
 TEMPLATE_TEST_CASE("kernel contract: zero at re, non-negative, non-increasing", "[kernels]", Cubic<double>,
                    Koshizuka<double>) {
-  static_assert(mps::Kernel<TestType>);
+  static_assert(mps::kernels::Kernel<TestType>);
   for (double re : {0.021, 0.031, 1.0, 4.0}) {
     const TestType w(re);
     CHECK(w.radius() == re);

@@ -1,4 +1,4 @@
-// MPS operators on a regular lattice patch, evaluated at particles whose
+// MPS operators (the code the solver runs) on a regular lattice patch, evaluated at particles whose
 // kernel support lies entirely inside the patch. With the lattice n0 and
 // lambda, the operators are exact for these fields (Koshizuka & Oka 1996):
 //  - gradient of a linear field: sum_j (a.r_ij) r_ij W/r^2 = (n0/D) a, because
@@ -76,9 +76,10 @@ TEMPLATE_TEST_CASE_SIG("operators are exact on the lattice for linear and quadra
     const auto patch = make_patch<D>(w, l0);
     const auto& x = patch.x;
     REQUIRE(!patch.interior.empty());
+    const mps::operators::Context<D, double, K> c{x, patch.nl, w, ref.n0, ref.lambda};
 
     mps::ScalarField<> n;
-    mps::operators::number_density<D>(x, patch.nl, w, n);
+    mps::operators::number_density(c, n);
     for (auto i : patch.interior) CHECK(n[Eigen::Index(i)] == Approx(ref.n0).epsilon(1e-12));
 
     // Linear scalar field phi = a.x + b.
@@ -86,8 +87,8 @@ TEMPLATE_TEST_CASE_SIG("operators are exact on the lattice for linear and quadra
     for (int d = 0; d < D; ++d) a[d] = 1.5 - 0.7 * d;
     const mps::ScalarField<> phi = ((a.transpose() * x).array() + 4.0).transpose();
     mps::VecField<D> g, gmin;
-    mps::operators::gradient<D>(x, patch.nl, w, phi, ref.n0, g);
-    mps::operators::gradient_min<D>(x, patch.nl, w, phi, ref.n0, gmin);
+    mps::operators::gradient(c, phi, g);
+    mps::operators::gradient_min(c, phi, gmin);
     for (auto i : patch.interior) {
       CHECK((g.col(Eigen::Index(i)) - a).norm() <= 1e-11 * a.norm());
       // Minimum form: the extra term (phi_i - phi_hat) sum r_ij W/r^2 vanishes on
@@ -98,13 +99,13 @@ TEMPLATE_TEST_CASE_SIG("operators are exact on the lattice for linear and quadra
     // Quadratic field |x|^2: Laplacian = 2D.
     const mps::ScalarField<> q = x.colwise().squaredNorm().transpose().array();
     mps::ScalarField<> lap;
-    mps::operators::laplacian<D>(x, patch.nl, w, q, ref.n0, ref.lambda, lap);
+    mps::operators::laplacian(c, q, lap);
     for (auto i : patch.interior) CHECK(lap[Eigen::Index(i)] == Approx(2.0 * D).epsilon(1e-11));
 
     // Vector Laplacian of u = (|x|^2, 3|x|^2, ...) gives (2D, 6D, ...).
     mps::VecField<D> uq(D, x.cols()), lapu;
     for (int d = 0; d < D; ++d) uq.row(d) = (1.0 + 2.0 * d) * x.colwise().squaredNorm();
-    mps::operators::laplacian<D>(x, patch.nl, w, uq, ref.n0, ref.lambda, lapu);
+    mps::operators::laplacian(c, uq, lapu);
     for (auto i : patch.interior)
       for (int d = 0; d < D; ++d) CHECK(lapu(d, Eigen::Index(i)) == Approx(2.0 * D * (1.0 + 2.0 * d)).epsilon(1e-11));
 
@@ -114,7 +115,7 @@ TEMPLATE_TEST_CASE_SIG("operators are exact on the lattice for linear and quadra
       for (int c = 0; c < D; ++c) A(r, c) = 0.3 * r - 0.9 * c + (r == c ? 2.0 : 0.0);
     const mps::VecField<D> u = (A * x).colwise() + mps::Vec<D>::Constant(2.0);
     mps::ScalarField<> div;
-    mps::operators::divergence<D>(x, patch.nl, w, u, ref.n0, div);
+    mps::operators::divergence(c, u, div);
     for (auto i : patch.interior) CHECK(div[Eigen::Index(i)] == Approx(A.trace()).epsilon(1e-11));
   }
 }
@@ -125,22 +126,58 @@ TEST_CASE("operators are not exact on a jittered lattice (the exactness test can
   const auto patch = make_patch<2>(w, 0.01, 0.2);
   const mps::ScalarField<> q = patch.x.colwise().squaredNorm().transpose().array();
   mps::ScalarField<> lap;
-  mps::operators::laplacian<2>(patch.x, patch.nl, w, q, ref.n0, ref.lambda, lap);
+  const mps::operators::Context<2, double, Cubic<double>> c{patch.x, patch.nl, w, ref.n0, ref.lambda};
+  mps::operators::laplacian(c, q, lap);
   double worst = 0;
   for (auto i : patch.interior) worst = std::max(worst, std::abs(lap[Eigen::Index(i)] - 4.0));
   CHECK(worst > 1e-3);
 }
 
-TEST_CASE("active filter: inactive particles neither receive nor contribute", "[operators]") {
+TEST_CASE("filters: targets get a value, only admitted neighbours contribute", "[operators]") {
   const Cubic<double> w(2.1 * 0.01);
   const auto patch = make_patch<2>(w, 0.01);
   const auto ref = mps::kernels::lattice_reference<2>(w, 0.01);
-  mps::ScalarField<> n_all, n_even;
-  mps::operators::number_density<2>(patch.x, patch.nl, w, n_all);
-  mps::operators::number_density<2>(patch.x, patch.nl, w, n_even, [](std::size_t i) { return i % 2 == 0; });
+  const mps::operators::Context<2, double, Cubic<double>> c{patch.x, patch.nl, w, ref.n0, ref.lambda};
+  const auto even = [](std::size_t i) { return i % 2 == 0; };
+  mps::ScalarField<> n_all, n_even, n_from_even;
+  mps::operators::number_density(c, n_all);
+  mps::operators::number_density(c, n_even, even, even);
+  mps::operators::number_density(c, n_from_even, mps::operators::All{}, even);
   for (auto i : patch.interior) {
-    if (i % 2) CHECK(n_even[Eigen::Index(i)] == 0.0);
-    else CHECK(n_even[Eigen::Index(i)] < n_all[Eigen::Index(i)]);
+    const auto k = Eigen::Index(i);
+    if (i % 2) CHECK(n_even[k] == 0.0);
+    else CHECK(n_even[k] < n_all[k]);
+    // Every particle is a target here; only even neighbours count, so the
+    // even and odd sums add up to the full number density.
+    double n_odd = 0;
+    c.for_each_pair(i, [](std::size_t j) { return j % 2 == 1; }, [&](const auto& p) { n_odd += p.w; });
+    CHECK(n_from_even[k] + n_odd == Approx(n_all[k]).epsilon(1e-14));
   }
   CHECK(n_all[Eigen::Index(patch.interior.front())] == Approx(ref.n0));
+}
+
+TEST_CASE("pair visits stop at the kernel radius although the list holds a skin", "[operators]") {
+  // The solver's Verlet list holds pairs up to re + skin; every operator must
+  // still see exactly the pairs closer than re (compared with brute force).
+  const double l0 = 0.01;
+  const Cubic<double> w(3.1 * l0);
+  const auto ref = mps::kernels::lattice_reference<2>(w, l0);
+  const auto patch = make_patch<2>(w, l0, 0.2);
+  mps::neighbors::CellList<2> cells(patch.x.rowwise().minCoeff().array() - l0, patch.x.rowwise().maxCoeff().array() + l0,
+                                    w.radius() + 0.4 * l0);
+  cells.build(patch.x);
+  mps::neighbors::NeighborList skin;
+  cells.neighbor_list(patch.x, w.radius() + 0.4 * l0, skin);
+  const mps::operators::Context<2, double, Cubic<double>> exact{patch.x, patch.nl, w, ref.n0, ref.lambda};
+  const mps::operators::Context<2, double, Cubic<double>> with_skin{patch.x, skin, w, ref.n0, ref.lambda};
+  REQUIRE(skin.pairs() > patch.nl.pairs());
+  for (std::size_t i = 0; i < skin.size(); ++i) {
+    std::size_t a = 0, b = 0;
+    exact.for_each_pair(i, mps::operators::All{}, [&](const auto&) { ++a; });
+    with_skin.for_each_pair(i, mps::operators::All{}, [&](const auto& p) {
+      ++b;
+      CHECK(p.r2 < w.radius() * w.radius());
+    });
+    CHECK(a == b);
+  }
 }

@@ -1,34 +1,39 @@
 // The composed WC-MPS solver: still water, composition, parameter validation
-// and the run-time stops (SPEC sec. 4-5).
+// and the run-time stops (Jafari Nodoushan et al. 2015, sec. 5-6).
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <array>
+#include <filesystem>
 #include <set>
+#include <string>
 
 #include "mps/mps.hpp"
 
 namespace {
 
-using Params = mps::solver::Parameters<2>;
+using Params = mps::Parameters<mps::model<2>>;
 
 // A tank holding a column of water; the same description as the examples.
 mps::geometry::DamBreak<double> column(double length, double height, double tank_length) {
   return {.tank_length = tank_length, .tank_height = 1.2 * height, .column_length = length, .column_height = height};
 }
 
-Params params_for(const mps::geometry::DamBreak<double>& d, double l0) {
-  Params p;
+template <class Model = mps::model<2>>
+mps::Parameters<Model> params_for(const mps::geometry::DamBreak<double>& d, double l0) {
+  mps::Parameters<Model> p;
   p.spacing = l0;
-  p.expected_max_speed = d.expected_max_speed();
-  p.sound_speed = 10 * p.expected_max_speed;
+  p.expected_max_speed = d.expected_max_speed(9.81);
+  p.eos.sound_speed = 10 * p.expected_max_speed;
   return p;
 }
 
 template <class Model = mps::model<2>>
-mps::Solver<Model> make(const mps::geometry::DamBreak<double>& d, double l0, Params p) {
-  const int dummies = Model::boundary::dummy_layers(p.re_over_l0 * l0, l0);
-  return mps::Solver<Model>(d.build(l0, dummies), p);
+mps::Solver<Model> make(const mps::geometry::DamBreak<double>& d, double l0, mps::Parameters<Model> p) {
+  return mps::Solver<Model>(d.build(l0, Model::boundary::layers(p.re_over_l0 * l0, l0)), p);
 }
+
+constexpr mps::boundary::Layers three_dummies{.wall = 1, .dummy = 3};
 
 double mean_fluid_speed(const mps::Particles<2>& P) {
   double s = 0;
@@ -99,7 +104,7 @@ TEMPLATE_TEST_CASE("composition: swapped components compile and run a short dam 
                    mps::model<2>, KoshizukaModel, LinearEosNoTurbulence) {
   const auto d = column(0.1, 0.2, 0.4);
   const double l0 = 0.01;
-  auto sim = make<TestType>(d, l0, params_for(d, l0));
+  auto sim = make<TestType>(d, l0, params_for<TestType>(d, l0));
   const auto fluid0 = sim.particles().count(mps::Kind::Fluid);
   const double front0 = mps::probes::surge_front(sim.particles(), l0);
   sim.run_until(0.1);
@@ -120,16 +125,16 @@ TEST_CASE("parameters are validated once with messages naming them", "[solver][v
   expect([](Params& p) { p.spacing = -0.01; }, "spacing (l0) [m] = -0.01 is outside the allowed range (0, inf)");
   expect([](Params& p) { p.spacing = 0; }, "spacing (l0)");
   expect([](Params& p) { p.re_over_l0 = 1.0; }, "re/l0 = 1 is outside the allowed range (1, inf)");
-  expect([](Params& p) { p.beta = 0; }, "beta) = 0 is outside the allowed range (0, 1]");
-  expect([](Params& p) { p.beta = 1.2; }, "beta) = 1.2");
-  expect([](Params& p) { p.courant = 0; }, "Courant number (C) = 0 is outside the allowed range (0, 1]");
-  expect([](Params& p) { p.courant = 1.5; }, "Courant number (C) = 1.5");
-  expect([](Params& p) { p.sound_speed = -1; }, "sound speed (c0) [m/s] = -1");
+  expect([](Params& p) { p.free_surface.beta = 0; }, "beta) = 0 is outside the allowed range (0, 1]");
+  expect([](Params& p) { p.free_surface.beta = 1.2; }, "beta) = 1.2");
+  expect([](Params& p) { p.integrator.courant = 0; }, "Courant number (C) = 0 is outside the allowed range (0, 1]");
+  expect([](Params& p) { p.integrator.courant = 1.5; }, "Courant number (C) = 1.5");
+  expect([](Params& p) { p.eos.sound_speed = -1; }, "sound speed (c0) [m/s] = -1");
   CHECK_THROWS_WITH(mps::Solver<mps::model<2>>(mps::Particles<2>{}, params_for(d, l0)),
                     Catch::Contains("fluid set is empty"));
   // c0 below 10 u_max is allowed but warned, naming both numbers.
   Params slow = params_for(d, l0);
-  slow.sound_speed = 5;
+  slow.eos.sound_speed = 5;
   auto sim = make(d, l0, slow);
   REQUIRE(sim.warnings().size() == 1);
   CHECK_THAT(sim.warnings()[0], Catch::Contains("c0 = 5 m/s") && Catch::Contains("1.40071") &&
@@ -143,14 +148,14 @@ TEST_CASE("run-time stops name the step, the time and the particle id", "[solver
     Params p = params_for(d, l0);
     p.domain_lo = mps::Vec<2>(-0.05, -0.05);
     p.domain_hi = mps::Vec<2>(0.25, 0.125);  // lid just above the water
-    auto parts = d.build(l0, 3);
+    auto parts = d.build(l0, three_dummies);
     parts.u.col(95) = mps::Vec<2>(0, 3.0);  // a surface particle thrown upwards
     mps::Solver<mps::model<2>> sim(std::move(parts), p);
     CHECK_THROWS_WITH(sim.run_until(0.2), Catch::Contains("left the domain") && Catch::Contains("particle id 95") &&
                                               Catch::Contains("step "));
   }
   SECTION("a non-finite value") {
-    auto parts = d.build(l0, 3);
+    auto parts = d.build(l0, three_dummies);
     parts.u(0, 7) = std::numeric_limits<double>::quiet_NaN();
     // Found when the solver is built, before any step.
     CHECK_THROWS_WITH((mps::Solver<mps::model<2>>(std::move(parts), params_for(d, l0))),
@@ -160,7 +165,7 @@ TEST_CASE("run-time stops name the step, the time and the particle id", "[solver
     Params p = params_for(d, l0);
     p.domain_lo = mps::Vec<2>(-10, -10);
     p.domain_hi = mps::Vec<2>(10, 10);
-    auto parts = d.build(l0, 3);
+    auto parts = d.build(l0, three_dummies);
     parts.u.col(3) = mps::Vec<2>(1e9, 0);  // 1e-6 x CFL needs |u| > 1e6 c0... far beyond
     mps::Solver<mps::model<2>> sim(std::move(parts), p);
     CHECK_THROWS_WITH(sim.step(), Catch::Contains("time step collapsed") && Catch::Contains("particle id 3"));
@@ -190,10 +195,10 @@ TEST_CASE("reordering by cell applies one permutation to every field", "[solver]
   // In a run that reorders often, ids stay a permutation of the originals.
   const auto d = column(0.1, 0.1, 0.2);
   Params p = params_for(d, 0.01);
-  p.reorder_every = 1;
+  p.neighbors.reorder_every = 1;
   auto sim = make(d, 0.01, p);
   sim.run_until(0.02);
-  CHECK(sim.state().reorders > 1);
+  CHECK(sim.state().neighbors.reorders() > 1);
   std::set<std::int64_t> ids(sim.particles().id.begin(), sim.particles().id.end());
   CHECK(ids.size() == sim.particles().size());
   CHECK(*ids.rbegin() == std::int64_t(sim.particles().size()) - 1);
@@ -202,7 +207,7 @@ TEST_CASE("reordering by cell applies one permutation to every field", "[solver]
 TEST_CASE("a moving wall follows its prescribed velocity", "[solver][boundary]") {
   const auto d = column(0.1, 0.1, 0.3);
   const double l0 = 0.01;
-  auto parts = d.build(l0, 3);
+  auto parts = d.build(l0, three_dummies);
   // A plate of wall particles at x = 0.2 m, lifted at 1.5 m/s from t = 0.
   std::vector<mps::Vec<2>> plate;
   for (int k = 0; k < 5; ++k) plate.push_back(mps::Vec<2>(0.2, (k + 0.5) * l0));
@@ -221,7 +226,7 @@ TEST_CASE("a moving wall follows its prescribed velocity", "[solver][boundary]")
       CHECK(P.x(1, Eigen::Index(i)) - y0 == Approx(1.5 * 0.05).margin(1.5 * sim.dt() * 1.01));
       CHECK(P.x(0, Eigen::Index(i)) == 0.2);
     }
-  auto orphan = d.build(l0, 3);
+  auto orphan = d.build(l0, three_dummies);
   orphan.add(plate, mps::Kind::Wall, 1);
   CHECK_THROWS_WITH(mps::Solver<mps::model<2>>(std::move(orphan), p), Catch::Contains("follows moving wall 1"));
 }
@@ -238,11 +243,91 @@ TEST_CASE("geometry: blocks and tanks on the lattice", "[geometry]") {
   CHECK(t.wall.size() == 12 + 20);
   // all layers: (10 + 8) x (10 + 4) minus the 10 x 10 interior
   CHECK(t.wall.size() + t.dummy.size() == 18 * 14 - 100);
-  CHECK(mps::boundary::WallAndDummy::dummy_layers(2.1, 1.0) == 3);
-  CHECK(mps::boundary::WallAndDummy::dummy_layers(3.1, 1.0) == 3);
-  CHECK(mps::boundary::WallAndDummy::dummy_layers(4.0, 1.0) == 3);
-  CHECK(mps::boundary::WallAndDummy::dummy_layers(4.5, 1.0) == 4);
+  using mps::boundary::WallAndDummy;
+  CHECK(WallAndDummy::layers(2.1, 1.0).dummy == 3);
+  CHECK(WallAndDummy::layers(3.1, 1.0).dummy == 3);
+  CHECK(WallAndDummy::layers(4.0, 1.0).dummy == 3);
+  CHECK(WallAndDummy::layers(4.5, 1.0).dummy == 4);
+  CHECK(WallAndDummy::layers(4.5, 1.0).wall == 1);
   // A tank too small for its column is refused before anything is built.
   auto bad = column(0.3, 0.1, 0.2);
-  CHECK_THROWS_WITH(bad.build(0.01, 3), Catch::Contains("does not fit in the tank"));
+  CHECK_THROWS_WITH(bad.build(0.01, three_dummies), Catch::Contains("does not fit in the tank"));
+}
+
+TEST_CASE("parameters: one description lists every parameter once, with a unit and a range", "[solver][parameters]") {
+  Params p;
+  std::set<std::string> keys, flags;
+  std::size_t fields = 0;
+  p.for_each_part([&](std::string_view slot, std::string_view name, const auto& part) {
+    CHECK(!name.empty());
+    mps::for_each_field(part, [&](const mps::Spec& s, const auto&) {
+      ++fields;
+      CHECK(keys.insert(std::string(slot) + "." + std::string(s.key)).second);
+      if (!s.flag.empty()) CHECK(flags.insert(std::string(s.flag)).second);
+      CHECK(!s.unit.empty());
+      CHECK(!s.label.empty());
+    });
+  });
+  // case (3) + eos (2) + free surface (1) + turbulence (1) + pressure (1) + integrator (7) + neighbours (2)
+  CHECK(fields == 17);
+  CHECK(flags.count("dx") == 1);
+  CHECK(flags.count("c0") == 1);
+  CHECK(flags.count("keep-negative-pressure") == 1);
+  // A component validates its own parameters, naming the slot.
+  p = params_for(column(0.1, 0.1, 0.2), 0.01);
+  p.neighbors.skin_over_l0 = 3;
+  CHECK_THROWS_WITH(make(column(0.1, 0.1, 0.2), 0.01, p),
+                    Catch::Contains("neighbour-list skin / l0 = 3 is outside the allowed range [0, 2] (neighbors)"));
+  p = params_for(column(0.1, 0.1, 0.2), 0.01);
+  p.eos.sound_speed = Params::unset;
+  CHECK_THROWS_WITH(make(column(0.1, 0.1, 0.2), 0.01, p), Catch::Contains("sound speed (c0) [m/s] is not set"));
+}
+
+namespace {
+struct WallsOnly : mps::boundary::WallAndDummy {
+  using WallAndDummy::WallAndDummy;
+  static constexpr std::array<mps::Kind, 1> kinds{mps::Kind::Wall};
+};
+struct NoDummies : mps::model<2> {
+  using boundary = WallsOnly;
+};
+}  // namespace
+
+TEST_CASE("the solver names its components and refuses kinds its boundary does not use", "[solver][composition]") {
+  const auto names = mps::Solver<mps::model<2>>::components();
+  REQUIRE(names.size() == 8);
+  CHECK(names[0].first == "kernel");
+  CHECK(names[5].first == "pressure");
+  CHECK(names[5].second == mps::pressure::WcMps::name);
+  CHECK(names[3].second == mps::free_surface::BetaTest<>::name);
+
+  const auto d = column(0.1, 0.1, 0.2);
+  CHECK_THROWS_WITH(make<NoDummies>(d, 0.01, params_for<NoDummies>(d, 0.01)),
+                    Catch::Contains("is a dummy particle, which the boundary") && Catch::Contains("does not use"));
+}
+
+TEST_CASE("checkpoints restore bit-identically and refuse other parameters, naming the key", "[solver][checkpoint]") {
+  const auto d = column(0.1, 0.1, 0.2);
+  const double l0 = 0.01;
+  const auto dir = std::filesystem::temp_directory_path() / "mps_test_checkpoint";
+  std::filesystem::create_directories(dir);
+  auto a = make(d, l0, params_for(d, l0));
+  a.run_until(0.02);
+  a.save_checkpoint(dir / "a.mpsc");
+  a.run_until(0.04);
+  auto b = make(d, l0, params_for(d, l0));
+  b.restore(dir / "a.mpsc");
+  CHECK(b.time() == Approx(0.02).margin(a.dt()));
+  b.run_until(0.04);
+  CHECK(b.steps() == a.steps());
+  CHECK((b.particles().x.array() == a.particles().x.array()).all());
+  CHECK((b.particles().p.array() == a.particles().p.array()).all());
+
+  auto other = params_for(d, l0);
+  other.free_surface.beta = 0.95;
+  auto c = make(d, l0, other);
+  CHECK_THROWS_WITH(c.restore(dir / "a.mpsc"), Catch::Contains("free_surface.beta = 0.97, this run has free_surface.beta = 0.95"));
+  auto e = make<LinearEosNoTurbulence>(d, l0, params_for<LinearEosNoTurbulence>(d, l0));
+  CHECK_THROWS_WITH(e.restore(dir / "a.mpsc"), Catch::Contains("was written with eos 'Tait'"));
+  std::filesystem::remove_all(dir);
 }

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "common/app.hpp"
+#include "common/case.hpp"
 
 namespace app {
 
@@ -44,36 +44,36 @@ struct DamBreakCase {
 /// The general executable's flags: the description from the command line.
 inline void add_dam_break_flags(CLI::App& cli, DamBreakCase& c) {
   auto& d = c.dam;
-  cli.add_option("--tank-length", d.tank_length, "tank inner length [m]")->check(positive("m"))->capture_default_str();
+  cli.add_option("--tank-length", d.tank_length, "tank inner length [m]")->check(mps::harness::positive("m"))->capture_default_str();
   cli.add_option("--tank-height", d.tank_height, "tank wall height above the bed [m]")
-      ->check(positive("m"))
+      ->check(mps::harness::positive("m"))
       ->capture_default_str();
   cli.add_option("--column-length", d.column_length, "water column length from the upstream wall [m]")
-      ->check(positive("m"))
+      ->check(mps::harness::positive("m"))
       ->capture_default_str();
   cli.add_option("--column-height", d.column_height, "water column height [m]")
-      ->check(positive("m"))
+      ->check(mps::harness::positive("m"))
       ->capture_default_str();
   cli.add_option("--downstream-depth", d.downstream_depth, "still water depth downstream of the column [m]")
-      ->check(non_negative("m"))
+      ->check(mps::harness::non_negative("m"))
       ->capture_default_str();
   cli.add_option("--gate-speed", d.gate_speed, "upward gate speed [m/s] (0: no gate, instantaneous release)")
-      ->check(non_negative("m/s"))
+      ->check(mps::harness::non_negative("m/s"))
       ->capture_default_str();
   cli.add_option("--gauge", c.gauges, "water-level gauge at x [m] from the upstream wall's inner face (repeatable)")
-      ->check(non_negative("m"));
+      ->check(mps::harness::non_negative("m"));
   cli.add_option("--pressure-sensor", c.sensors, "pressure sensor centre height y [m] on the downstream wall (repeatable)")
-      ->check(non_negative("m"));
+      ->check(mps::harness::non_negative("m"));
   cli.add_option("--sensor-diameter", c.sensor_diameter, "pressure sensor diameter [m]")
-      ->check(positive("m"))
+      ->check(mps::harness::positive("m"))
       ->capture_default_str();
   cli.add_option("--profile-every", c.profile_every, "free-surface profile interval [s] (0: none)")
-      ->check(non_negative("s"))
+      ->check(mps::harness::non_negative("s"))
       ->capture_default_str();
 }
 
-inline int run_dam_break(const std::string& name, const DamBreakCase& c, const CommonOptions& o) {
-  const int threads = set_threads(o.threads);
+/// Runs the case with the model's parameters `prm` and the run options `o`.
+inline int run_dam_break(const std::string& name, const DamBreakCase& c, Params& prm, const mps::harness::RunOptions& o) {
   const auto& dam = c.dam;
   for (double g : c.gauges)
     if (g > dam.tank_length)
@@ -83,11 +83,10 @@ inline int run_dam_break(const std::string& name, const DamBreakCase& c, const C
     if (y > dam.tank_height)
       throw mps::InvalidArgument("--pressure-sensor: y = " + std::to_string(y) + " m is above the tank walls (" +
                                  std::to_string(dam.tank_height) + " m)");
-  auto prepared = prepare_case(o, dam);
-  const auto out = prepare_output(o.out);
-  mps::Solver<mps::model<2>> sim(std::move(prepared.particles), prepared.params, dam.moving_walls());
-  using Sim = decltype(sim);
-  const double l0 = o.dx;
+  auto particles = prepare(prm, dam);  // fills in c0 and the fluid region first
+  Sim sim(std::move(particles), prm, dam.moving_walls());
+  Run run(name, sim, o);
+  const double l0 = prm.spacing;
 
   std::vector<std::string> cols{"t_s"};
   if (c.front) cols.push_back("front_m");
@@ -105,7 +104,7 @@ inline int run_dam_break(const std::string& name, const DamBreakCase& c, const C
       if (mps::probes::water_level(s.particles(), xs, xs + 2 * l0, l0) > bore_level) x = xs + 2 * l0;
     return x;
   };
-  auto probe = [&](const Sim& s) {
+  run.probes(cols, [&](const Sim& s) {
     std::vector<double> row{double(s.time())};
     if (c.front) row.push_back(front(s));
     for (double g : c.gauges) row.push_back(mps::probes::water_level(s.particles(), g - l0, g + l0, l0));
@@ -114,19 +113,24 @@ inline int run_dam_break(const std::string& name, const DamBreakCase& c, const C
                                                mps::Vec<2>(dam.tank_length + l0, y + c.sensor_diameter / 2),
                                                mps::Kind::Wall));
     return row;
-  };
+  }, c.default_probe_every);
 
-  // Profiles at chosen times (first step at or after each).
-  std::unique_ptr<mps::io::CsvWriter> profiles, velocities;
+  // Profiles at chosen times (first step at or after each), continued across restarts.
   std::vector<double> ptimes = c.profile_times;
   if (c.profile_every > 0)
     for (double t = 0; t <= o.end_time + 1e-12; t += c.profile_every) ptimes.push_back(t);
   std::sort(ptimes.begin(), ptimes.end());
-  std::size_t next_profile = 0, next_velocity = 0;
-  if (!ptimes.empty()) profiles = std::make_unique<mps::io::CsvWriter>(out / "profiles.csv", std::vector<std::string>{"t_s", "x_m", "eta_m"});
-  if (!c.velocity_stations.empty())
-    velocities = std::make_unique<mps::io::CsvWriter>(
-        out / "velocity_profiles.csv", std::vector<std::string>{"t_s", "x_m", "y_m", "u_m_s", "v_m_s", "particles"});
+  auto first_after = [&](const std::vector<double>& times) {
+    std::size_t k = 0;
+    while (k < times.size() && run.resume_time() >= times[k] - 1e-12) ++k;
+    return k;
+  };
+  std::size_t next_profile = first_after(ptimes), next_velocity = first_after(c.velocity_times);
+  mps::io::CsvWriter* profiles = ptimes.empty() ? nullptr : &run.table("profiles.csv", {"t_s", "x_m", "eta_m"});
+  mps::io::CsvWriter* velocities =
+      c.velocity_stations.empty()
+          ? nullptr
+          : &run.table("velocity_profiles.csv", {"t_s", "x_m", "y_m", "u_m_s", "v_m_s", "particles"});
   sim.every(0, [&](const Sim& s) {
     const double t = s.time();
     const auto& P = s.particles();
@@ -156,23 +160,19 @@ inline int run_dam_break(const std::string& name, const DamBreakCase& c, const C
     }
   });
 
-  mps::io::JsonObject rec;
-  rec.set("tank_length_m", dam.tank_length)
-      .set("tank_height_m", dam.tank_height)
-      .set("column_length_m", dam.column_length)
-      .set("column_height_m", dam.column_height)
-      .set("downstream_depth_m", dam.downstream_depth)
-      .set("gate_speed_m_s", dam.gate_speed)
-      .set("gate_thickness_m", dam.has_gate() ? dam.gate_layers * l0 : 0.0)
-      .set("gauges_x_m", c.gauges)
-      .set("pressure_sensors_y_m", c.sensors)
-      .set("sensor_diameter_m", c.sensor_diameter)
-      .set("bore_level_m", h1 > 0 ? bore_level : 0.0);
-  const int rc = run<Sim>(name, o, sim, cols, probe, o.probe_every > 0 ? o.probe_every : c.default_probe_every, rec,
-                          threads);
-  if (profiles) profiles->close();
-  if (velocities) velocities->close();
-  return rc;
+  run.record(mps::io::JsonObject()
+                 .set("tank_length_m", dam.tank_length)
+                 .set("tank_height_m", dam.tank_height)
+                 .set("column_length_m", dam.column_length)
+                 .set("column_height_m", dam.column_height)
+                 .set("downstream_depth_m", dam.downstream_depth)
+                 .set("gate_speed_m_s", dam.gate_speed)
+                 .set("gate_thickness_m", dam.has_gate() ? dam.gate_layers * l0 : 0.0)
+                 .set("gauges_x_m", c.gauges)
+                 .set("pressure_sensors_y_m", c.sensors)
+                 .set("sensor_diameter_m", c.sensor_diameter)
+                 .set("bore_level_m", h1 > 0 ? bore_level : 0.0));
+  return run.execute();
 }
 
 }  // namespace app

@@ -20,7 +20,7 @@ run = json.load(open(os.path.join(out, "run.json")))
 assert run["status"] == "completed", run["status"]
 assert run["fluid_particles_conserved"], "fluid particle count changed"
 p = mpsval.read_csv(os.path.join(out, "probes.csv"))
-l0 = run["parameters"]["spacing_m"]
+l0 = run["parameters"]["case"]["spacing_m"]
 if mode == "front":
     f = p["front_m"]
     assert np.diff(f).min() > -l0, "front moved upstream by %g m" % -np.diff(f).min()

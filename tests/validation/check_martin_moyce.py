@@ -21,7 +21,7 @@ assert run["fluid_particles_conserved"], "fluid particle count changed"
 if mode == "quick":
     front = p["front_m"]
     # Monotone to within one particle spacing: the front is a particle position.
-    l0 = run["parameters"]["spacing_m"]
+    l0 = run["parameters"]["case"]["spacing_m"]
     drops = np.diff(front)
     assert drops.min() > -l0, "front moved upstream by %g m" % -drops.min()
     assert front[-1] > front[0] + 5 * l0, (front[0], front[-1])
@@ -32,5 +32,5 @@ else:
     n2, max_z = int(sys.argv[3]), float(sys.argv[4])
     ez, eh = mpsval.martin_moyce_errors(p, n2)
     print("Martin & Moyce n2=%d, l0=%g m: Z error %.4f, H error %.4f, %d particles, %d steps, %.1f s wall" %
-          (n2, run["parameters"]["spacing_m"], ez, eh, run["particles"]["total"], run["steps"], run["wall_time_s"]))
+          (n2, run["parameters"]["case"]["spacing_m"], ez, eh, run["particles"]["total"], run["steps"], run["wall_time_s"]))
     assert ez < max_z, "Z error %.4f above the bound %.4f" % (ez, max_z)

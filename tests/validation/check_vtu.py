@@ -29,7 +29,7 @@ for f in frames:
     ids = np.sort(m.point_data["id"].ravel())
     assert np.array_equal(ids, np.arange(total)), "ids are not a permutation of 0..N-1"
 # The last frame of a hydrostatic run has a positive pressure at the bed.
-bed = (kind == 0) & (m.points[:, 1] < run["parameters"]["spacing_m"])
+bed = (kind == 0) & (m.points[:, 1] < run["parameters"]["case"]["spacing_m"])
 assert p[bed].mean() > 0.5 * 1000 * 9.81 * run["case_parameters"]["depth_m"], p[bed].mean()
 leftovers = [n for n in os.listdir(out) if n.endswith(".part")]
 assert not leftovers, leftovers

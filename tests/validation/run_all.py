@@ -57,7 +57,7 @@ def run(exe, name, *flags):
 
 def row(case, metric, value, r, formula=""):
     tables.setdefault(case, []).append(
-        (metric, value, r["parameters"]["spacing_m"], r["particles"]["total"], r["wall_time_s"], formula))
+        (metric, value, r["parameters"]["case"]["spacing_m"], r["particles"]["total"], r["wall_time_s"], formula))
     metrics.setdefault(case, {})[metric] = value
 
 
@@ -214,10 +214,10 @@ if "zhou" in only:
     results = {}
     for l0, c0, end in runs + study:
         name = "zhou_l0_%.3f_c0_%s" % (l0, c0 or "default")
-        out, r = run("zhou", name, "--dx", l0, "--end-time", end, "--c0", c0)
+        out, r = run("zhou", name, "--dx", l0, "--end-time", end, *(["--c0", c0] if c0 else []))
         p = mpsval.read_csv(os.path.join(out, "probes.csv"))
         results[(l0, c0)] = (p, r)
-        case = "Zhou l0=%.3f m, c0=%s" % (l0, ("%g m/s" % c0) if c0 else "default %.1f m/s" % r["parameters"]["sound_speed_m_s"])
+        case = "Zhou l0=%.3f m, c0=%s" % (l0, ("%g m/s" % c0) if c0 else "default %.1f m/s" % r["parameters"]["eos"]["sound_speed_m_s"])
         tsim = p["t_s"]
         for gname, g in (("H1", h1), ("H2", h2)):
             t = g["t_s_raw"] - t0
@@ -263,7 +263,7 @@ if "zhou" in only:
         for (l0, c0), (p, r) in results.items():
             if keep(c0) and (label == "resolution" or l0 == 0.015 or args.quick):
                 ax.plot(p["t_s"] * math.sqrt(G / H), p["P1_Pa"] / (RHO * G * H), lw=0.8,
-                        label="WC-MPS l0 = %g m, c0 = %.0f m/s" % (l0, r["parameters"]["sound_speed_m_s"]))
+                        label="WC-MPS l0 = %g m, c0 = %.0f m/s" % (l0, r["parameters"]["eos"]["sound_speed_m_s"]))
         ax.plot(p1["tstar"], p1["pstar"], "k.", label="Buchner (2002) experiment")
         ax.set(xlabel="t* = t sqrt(g/H) [-]", ylabel="p / (rho g H) [-]", title="Pressure P1 on the downstream wall",
                xlim=(0, 8))

@@ -1,70 +1,106 @@
 #pragma once
-// Solid boundaries of wall and dummy particles (Koshizuka et al. 1995; SPEC sec. 5.2).
+// Solid boundaries of wall and dummy particles (Koshizuka et al. 1995; Jafari
+// Nodoushan et al. 2015, sec. 6-2).
 //
-// Choices where SPEC marks a gap (documented here, settable where it matters):
+// Choices where the paper is silent (documented here):
 //  - Number of dummy layers: enough for a wall particle to have full kernel
 //    support, ceil(re/l0) - 1, and never fewer than the paper's three.
-//  - Wall particles take part in the number density and get their pressure
-//    from the equation of state, clamped at zero so that a wall never pulls
-//    fluid towards it (Shakibaeinia & Jin 2010).
-//  - Dummy particles complete the number density and the viscous Laplacian
-//    (they carry the wall's velocity, so the wall is no-slip). They get no
-//    pressure from the EOS (their own support is incomplete); instead each
+//  - Every kind takes part in every sum except the artificial viscosity, which
+//    acts between fluid particles only so that the numerical damping adds no
+//    wall friction (walls are no-slip for the physical viscosity: they carry
+//    their own velocity).
+//  - Wall particles get their pressure from the equation of state applied to
+//    their own number density, p = 0 when they pass the free-surface test, and
+//    clamped at zero so that a wall never pulls fluid towards it
+//    (Shakibaeinia & Jin 2010).
+//  - Dummy particles complete the number density and the Laplacians. They get
+//    no pressure from the EOS (their own support is incomplete); instead each
 //    takes the mean pressure of the wall particles within re, and with that
-//    pressure they enter the pressure gradient and p_hat. Without it a fluid
-//    particle that is driven past the wall layer in a violent impact meets no
-//    repulsion and leaves through the wall (seen at l0 = 0.04 m in the Zhou
-//    case).
-//  - Moving walls: each moving group has a prescribed velocity, switched on
-//    for start <= t < stop (the lifted gate of the wet-bed case), and its
-//    particles are advanced kinematically (SPEC sec. 4.5).
+//    pressure enters the pressure gradient and p_hat. Without it a fluid
+//    particle driven past the wall layer in a violent impact meets no
+//    repulsion and leaves through the wall (seen at l0 = 0.04 m in the Zhou case).
+//  - Moving walls are advanced kinematically with their prescribed velocity.
+//  - Collision guard: a solid neighbour takes no impulse (share 1).
 
+#include <array>
 #include <cmath>
-#include <limits>
 #include <string_view>
 
-#include "mps/core/kind.hpp"
-#include "mps/core/vec.hpp"
+#include "mps/boundary/concept.hpp"
+#include "mps/core/error.hpp"
+#include "mps/core/parameter.hpp"
+#include "mps/operators/number_density.hpp"
 
 namespace mps::boundary {
 
-/// A group of wall/dummy particles moving with a prescribed velocity.
-template <int D, std::floating_point S = double>
-struct MovingWall {
-  Vec<D, S> velocity = Vec<D, S>::Zero();            ///< [m/s] while moving
-  S start = 0;                                       ///< [s]
-  S stop = std::numeric_limits<S>::infinity();       ///< [s]
-
-  [[nodiscard]] Vec<D, S> velocity_at(S t) const {
-    return (t >= start && t < stop) ? velocity : Vec<D, S>::Zero();
-  }
-};
-
 struct WallAndDummy {
   static constexpr std::string_view name = "wall + dummy particles (Koshizuka et al. 1995)";
-  static constexpr int min_dummy_layers = 3;  // SPEC sec. 5.2: "at least three layers"
+  static constexpr std::array<Kind, 2> kinds{Kind::Wall, Kind::Dummy};
+  static constexpr int min_dummy_layers = 3;  // the paper: "at least three layers"
+  using parameters = NoParameters;
 
-  /// Dummy layers behind one wall layer for an effective radius re.
+  explicit constexpr WallAndDummy(const parameters& = {}) noexcept {}
+
+  /// One wall layer and enough dummy layers for full support of the wall layer.
   template <std::floating_point S>
-  [[nodiscard]] static int dummy_layers(S re, S l0) {
+  [[nodiscard]] static Layers layers(S re, S l0) {
+    if (!(l0 > S(0)) || !(re > S(0)) || !std::isfinite(re / l0) || re / l0 > S(100))
+      throw InvalidArgument("boundary: need 0 < l0 and 0 < re <= 100 l0 to count wall layers");
     const int support = static_cast<int>(std::ceil(re / l0 - S(1e-9))) - 1;
-    return support > min_dummy_layers ? support : min_dummy_layers;
+    return {.wall = 1, .dummy = support > min_dummy_layers ? support : min_dummy_layers};
   }
 
-  /// Whether a particle of kind k takes part in the pressure gradient (as
-  /// neighbour and in the minimum p_hat).
-  [[nodiscard]] static constexpr bool in_pressure_gradient(Kind) noexcept { return true; }
+  [[nodiscard]] static constexpr bool takes_part(Use use, Kind k) noexcept {
+    return use == Use::artificial_viscosity ? k == Kind::Fluid : true;
+  }
 
-  /// Whether dummy particles take the mean pressure of the wall particles around them.
-  static constexpr bool dummy_pressure_from_walls = true;
+  [[nodiscard]] static constexpr double collision_share(Kind k) noexcept { return k == Kind::Fluid ? 0.5 : 1.0; }
 
-  /// Whether a particle of kind k gets a pressure from the equation of state.
-  [[nodiscard]] static constexpr bool has_pressure(Kind k) noexcept { return k != Kind::Dummy; }
+  template <class St>
+  void prescribe_motion(St& s) const {
+    auto& P = s.particles;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.motion[i] > 0) P.u.col(static_cast<Eigen::Index>(i)) = s.moving_walls[P.motion[i] - 1u].velocity_at(s.time);
+  }
 
-  /// Pressure of a wall particle from its EOS pressure: clamped at zero.
-  template <std::floating_point S>
-  [[nodiscard]] static constexpr S wall_pressure(S p_eos) noexcept {
-    return p_eos > S(0) ? p_eos : S(0);
+  template <class St>
+  void advance(St& s, typename St::S dt) const {
+    auto& P = s.particles;
+    operators::for_each_target(P.size(), [&](std::size_t i) { return P.motion[i] > 0; },
+                               [&](std::size_t i) {
+                                 const auto c = static_cast<Eigen::Index>(i);
+                                 P.x.col(c) += dt * P.u.col(c);
+                               });
+  }
+
+  template <class St>
+  void update_pressure(St& s) const {
+    using S = typename St::S;
+    auto& P = s.particles;
+    const auto c = s.context();
+    const S n0 = s.reference.n0;
+    const auto& kind = P.kind;
+    const auto counted = participants<WallAndDummy, Use::number_density>(kind);
+    operators::for_each_target(P.size(), [&](std::size_t i) { return kind[i] == Kind::Wall; }, [&](std::size_t i) {
+      operators::NumberDensitySum<S> ns;
+      c.for_each_pair(i, counted, ns);
+      const auto k = static_cast<Eigen::Index>(i);
+      P.n[k] = ns.sum;
+      const S p = s.eos.pressure(ns.sum / n0);
+      P.p[k] = s.free_surface.is_surface(ns.sum, n0) ? S(0) : (p > S(0) ? p : S(0));
+    });
+    const auto walls = [&](std::size_t j) { return kind[j] == Kind::Wall; };
+    operators::for_each_target(P.size(), [&](std::size_t i) { return kind[i] == Kind::Dummy; }, [&](std::size_t i) {
+      S sum = 0;
+      int count = 0;
+      c.for_each_within(i, c.w.radius(), walls, [&](Index j, const auto&, S) {
+        sum += P.p[j];
+        ++count;
+      });
+      const auto k = static_cast<Eigen::Index>(i);
+      P.n[k] = 0;
+      P.p[k] = count ? sum / S(count) : S(0);
+    });
   }
 };
 

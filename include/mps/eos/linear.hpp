@@ -6,7 +6,8 @@
 #include <concepts>
 #include <string_view>
 
-#include "mps/core/concepts.hpp"
+#include "mps/eos/concept.hpp"
+#include "mps/eos/params.hpp"
 #include "mps/core/error.hpp"
 
 namespace mps::eos {
@@ -14,7 +15,10 @@ namespace mps::eos {
 template <std::floating_point S = double>
 struct Linear {
   using scalar = S;
+  using parameters = FluidParameters<S>;
   static constexpr std::string_view name = "linear";
+
+  explicit constexpr Linear(const parameters& p) : Linear(p.density, p.sound_speed) {}
 
   constexpr Linear(S rho0, S c0) : rho0_(rho0), c0_(c0), k_(rho0 * c0 * c0) {
     if (!(rho0 > S(0)) || !std::isfinite(rho0)) throw InvalidArgument("Linear: density rho0 must be finite and > 0 kg/m^3");
@@ -30,6 +34,6 @@ struct Linear {
   S rho0_, c0_, k_;
 };
 
-static_assert(EquationOfState<Linear<>>);
+static_assert(eos::EquationOfState<Linear<>>);
 
 }  // namespace mps::eos

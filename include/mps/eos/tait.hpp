@@ -9,7 +9,8 @@
 #include <concepts>
 #include <string_view>
 
-#include "mps/core/concepts.hpp"
+#include "mps/eos/concept.hpp"
+#include "mps/eos/params.hpp"
 #include "mps/core/error.hpp"
 
 namespace mps::eos {
@@ -18,8 +19,11 @@ template <int Gamma = 7, std::floating_point S = double>
   requires(Gamma >= 1)
 struct Tait {
   using scalar = S;
+  using parameters = FluidParameters<S>;
   static constexpr int gamma = Gamma;
   static constexpr std::string_view name = "Tait";
+
+  explicit constexpr Tait(const parameters& p) : Tait(p.density, p.sound_speed) {}
 
   /// rho0: reference density [kg/m^3]; c0: artificial speed of sound [m/s].
   constexpr Tait(S rho0, S c0) : rho0_(rho0), c0_(c0), k_(rho0 * c0 * c0 / S(Gamma)) {
@@ -50,6 +54,6 @@ struct Tait {
   S rho0_, c0_, k_;
 };
 
-static_assert(EquationOfState<Tait<>>);
+static_assert(eos::EquationOfState<Tait<>>);
 
 }  // namespace mps::eos

@@ -2,16 +2,19 @@
 // One description of a 2D dam break in a rectangular tank, from which every
 // case is built: tank, water column against the upstream wall, optional
 // still water downstream, optional gate lifted at a constant speed, and the
-// probe positions. x is measured from the inner face of the upstream wall,
+// layers of solid particles the model's boundary asks for
+// (Boundary::layers(re, l0)). x is measured from the inner face of the upstream wall,
 // y from the bed.
 
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <tuple>
 #include <utility>
 #include <vector>
 
-#include "mps/boundary/wall_and_dummy.hpp"
+#include "mps/boundary/concept.hpp"
+#include "mps/boundary/moving_wall.hpp"
 #include "mps/core/error.hpp"
 #include "mps/core/particles.hpp"
 #include "mps/geometry/lattice.hpp"
@@ -26,7 +29,6 @@ struct DamBreak {
   S column_height = 0;     ///< water column height [m]
   S downstream_depth = 0;  ///< still water downstream of the column [m] (0: dry bed)
   S gate_speed = 0;        ///< upward speed of the gate [m/s] (0: no gate, instantaneous release)
-  S rho = S(1000);         ///< water density [kg/m^3]
   int gate_layers = 2;     ///< thickness of the gate plate in wall layers
 
   [[nodiscard]] bool has_gate() const noexcept { return gate_speed > 0; }
@@ -59,11 +61,34 @@ struct DamBreak {
       fail("the water column must be at least 2 particle spacings in each direction (l0 = " + num(l0) + " m)");
   }
 
-  [[nodiscard]] S expected_max_speed() const { return std::sqrt(S(2) * S(9.81) * column_height); }
+  /// sqrt(2 g h0) [m/s], the front speed of Ritter's dry-bed solution, for
+  /// gravity of magnitude g [m/s^2].
+  [[nodiscard]] S expected_max_speed(S g) const { return std::sqrt(S(2) * g * column_height); }
 
-  /// Particles on the lattice of spacing l0 with `dummy_layers` behind one wall
-  /// layer. Column and downstream water are rounded to whole lattice cells.
-  [[nodiscard]] Particles<2, S> build(S l0, int dummy_layers) const {
+  /// The solid layers the model's boundary asks for at the spacing and
+  /// effective radius of `p` (a mps::Parameters).
+  template <class Params>
+  [[nodiscard]] static boundary::Layers layers_for(const Params& p) {
+    return Params::model_type::boundary::layers(p.effective_radius(), p.spacing);
+  }
+
+  /// Fills in what the case decides in the solver parameters `p`: the expected
+  /// maximum speed (Ritter's front speed), the sound speed c0 = 10 x that
+  /// speed unless set (Mach <= 0.1; Shakibaeinia & Jin 2010), and the region
+  /// the fluid must stay in; then builds the particles at p.spacing.
+  template <class Params>
+  [[nodiscard]] Particles<2, S> prepare(Params& p) const {
+    validate(p.spacing);
+    p.expected_max_speed = expected_max_speed(p.gravity.norm());
+    if constexpr (requires { p.eos.sound_speed; })
+      if (std::isnan(p.eos.sound_speed)) p.eos.sound_speed = 10 * p.expected_max_speed;
+    std::tie(p.fluid_lo, p.fluid_hi) = fluid_region(p.spacing);
+    return build(p.spacing, layers_for(p));
+  }
+
+  /// Particles on the lattice of spacing l0 with the solid layers a boundary
+  /// asks for. Column and downstream water are rounded to whole lattice cells.
+  [[nodiscard]] Particles<2, S> build(S l0, boundary::Layers layers) const {
     validate(l0);
     using V = Vec<2, S>;
     auto snap = [&](S v) { return std::round(v / l0) * l0; };
@@ -72,7 +97,7 @@ struct DamBreak {
     p.add(fill_box<2, S>(V(0, 0), V(snap(column_length), snap(column_height)), l0), Kind::Fluid);
     if (downstream_depth > 0 && snap(tank_length) > gate_end)
       p.add(fill_box<2, S>(V(gate_end, 0), V(snap(tank_length), snap(downstream_depth)), l0), Kind::Fluid);
-    const auto shell = tank<2, S>(V(0, 0), V(snap(tank_length), snap(tank_height)), l0, 1, dummy_layers, true);
+    const auto shell = tank<2, S>(V(0, 0), V(snap(tank_length), snap(tank_height)), l0, layers.wall, layers.dummy, true);
     p.add(shell.wall, Kind::Wall);
     p.add(shell.dummy, Kind::Dummy);
     if (has_gate())  // a plate of wall particles as tall as the tank, moving wall 1
@@ -89,8 +114,8 @@ struct DamBreak {
 
   /// Lattice particles the case will hold (fluid, walls, dummies, gate), for a
   /// memory estimate before anything is allocated.
-  [[nodiscard]] double estimated_particles(S l0, int dummy_layers) const {
-    const double L = tank_length / l0, H = tank_height / l0, K = 1 + dummy_layers;
+  [[nodiscard]] double estimated_particles(S l0, boundary::Layers layers) const {
+    const double L = tank_length / l0, H = tank_height / l0, K = layers.total();
     double n = (column_length / l0) * (column_height / l0) + (L - column_length / l0) * (downstream_depth / l0);
     n += (L + 2 * K) * (H + K) - L * H;
     if (has_gate()) n += gate_layers * H;
@@ -102,13 +127,6 @@ struct DamBreak {
   /// beyond that is inside or behind a wall layer.
   [[nodiscard]] std::pair<Vec<2, S>, Vec<2, S>> fluid_region(S l0) const {
     return {Vec<2, S>(-l0 / 2, -l0 / 2), Vec<2, S>(tank_length + l0 / 2, std::numeric_limits<S>::infinity())};
-  }
-
-  /// The box particles must stay in: the tank and its walls, with the tank
-  /// height twice more above (splashes, the lifted gate).
-  [[nodiscard]] std::pair<Vec<2, S>, Vec<2, S>> domain(S l0, int dummy_layers) const {
-    const S margin = S(1 + dummy_layers) * l0;
-    return {Vec<2, S>(-margin, -margin), Vec<2, S>(tank_length + margin, 3 * tank_height)};
   }
 };
 

@@ -1,19 +1,23 @@
 #pragma once
 // Checkpoint files: the full solver state in one versioned binary file, so a
-// run can be resumed bit-identically (same thread count).
+// run can be resumed bit-identically.
 //
-// Layout (little-endian, version 1):
-//   "MPSCKPT1" | u32 version | u32 D | u32 sizeof(S) | u64 N | u64 moving walls
-//   | f64 time | i64 step | f64 dt | i64 list builds | i64 reorders
-//   | 6 x f64 key parameters (l0, re/l0, rho0, c0, C, beta)
+// Layout (little-endian, version 2):
+//   "MPSCKPT2" | u32 version | u64 file size | u32 D | u32 sizeof(S) | u64 N
+//   | u64 moving walls | f64 time | i64 step | f64 dt | i64 list builds | i64 reorders
+//   | u64 C, C x (string slot, string component)      the model's components
+//   | u64 K, K x (string key, f64 value)              every described parameter
 //   | walls: D x f64 velocity, f64 start, f64 stop
-//   | x, u (D x N f64) | p, n, nu_t (N f64) | kind, motion (N u8) | id (N i64)
-//   | x at the last neighbour-list build (D x N f64)
+//   | x, u (D x N) | p, n, nu_t (N) | kind, motion (N u8) | id (N i64)
+//   | x at the last neighbour-list build (D x N)      arrays in the scalar type S
 //   | u64 FNV-1a checksum of everything before it.
-// The neighbour list is rebuilt on restore from the saved build positions,
-// which reproduces it exactly. Files are written under a temporary name and
-// renamed when complete. A truncated, corrupted or wrong-version file is
-// refused with a message saying which.
+// Strings are u32 length + bytes. The key list comes from the parameters'
+// description (Parameters::for_each_part), so a restart with any other value,
+// or with other components, is refused naming the difference. The neighbour
+// list is rebuilt on restore from the saved build positions, which reproduces
+// it exactly. Files are written under a temporary name and renamed when
+// complete. A truncated, corrupted or wrong-version file is refused with a
+// message saying which.
 
 #include <cstdint>
 #include <cstring>
@@ -21,15 +25,18 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "mps/core/error.hpp"
+#include "mps/core/parameter.hpp"
 #include "mps/io/atomic_file.hpp"
 
 namespace mps::io {
 
-inline constexpr char checkpoint_magic[8] = {'M', 'P', 'S', 'C', 'K', 'P', 'T', '1'};
-inline constexpr std::uint32_t checkpoint_version = 1;
+inline constexpr char checkpoint_magic[8] = {'M', 'P', 'S', 'C', 'K', 'P', 'T', '2'};
+inline constexpr std::uint32_t checkpoint_version = 2;
 
 namespace detail {
 inline std::uint64_t fnv1a(const char* data, std::size_t n) {
@@ -52,6 +59,10 @@ class Writer {
     const auto* b = static_cast<const char*>(p);
     buf.insert(buf.end(), b, b + n);
   }
+  void put_string(std::string_view s) {
+    put(std::uint32_t(s.size()));
+    put_bytes(s.data(), s.size());
+  }
   std::vector<char> buf;
 };
 
@@ -65,10 +76,16 @@ class Reader {
     return v;
   }
   void get_bytes(void* p, std::size_t n) {
-    if (pos_ + n > buf_.size()) throw InvalidArgument("checkpoint " + file_ + " is truncated (" +
-                                                       std::to_string(buf_.size()) + " bytes)");
+    if (pos_ + n > buf_.size())
+      throw InvalidArgument("checkpoint " + file_ + " is truncated (" + std::to_string(buf_.size()) + " bytes)");
     std::memcpy(p, buf_.data() + pos_, n);
     pos_ += n;
+  }
+  std::string get_string() {
+    const auto n = get<std::uint32_t>();
+    std::string s(n, '\0');
+    get_bytes(s.data(), n);
+    return s;
   }
   [[nodiscard]] std::size_t position() const noexcept { return pos_; }
 
@@ -77,11 +94,34 @@ class Reader {
   std::string file_;
   std::size_t pos_ = 0;
 };
+
+/// Every described parameter of the state's Parameters as ("slot.key", value),
+/// with the vectors that shape the run (gravity, domain) by component.
+template <class St>
+std::vector<std::pair<std::string, double>> parameter_keys(const St& s) {
+  std::vector<std::pair<std::string, double>> out;
+  s.params.for_each_part([&](std::string_view slot, std::string_view, const auto& part) {
+    for_each_field(part, [&](const Spec& spec, const auto& v) {
+      out.emplace_back(std::string(slot) + "." + std::string(spec.key), double(v));
+    });
+  });
+  auto vec = [&](const char* name, const auto& v) {
+    for (int d = 0; d < St::D; ++d) out.emplace_back("case." + std::string(name) + "[" + std::to_string(d) + "]", double(v[d]));
+  };
+  vec("gravity_m_s2", s.params.gravity);
+  vec("domain_lo_m", s.params.domain_lo);
+  vec("domain_hi_m", s.params.domain_hi);
+  vec("fluid_lo_m", s.params.fluid_lo);
+  vec("fluid_hi_m", s.params.fluid_hi);
+  return out;
+}
 }  // namespace detail
 
 /// Writes the state of a solver (solver::State) atomically to `path`.
+/// `components` are the model's (slot, name) pairs (Solver::components()).
 template <class St>
-void write_checkpoint(const std::filesystem::path& path, const St& s) {
+void write_checkpoint(const std::filesystem::path& path, const St& s,
+                      const std::vector<std::pair<std::string, std::string>>& components) {
   constexpr int D = St::D;
   using S = typename St::S;
   const auto& P = s.particles;
@@ -89,6 +129,7 @@ void write_checkpoint(const std::filesystem::path& path, const St& s) {
   detail::Writer w;
   w.put_bytes(checkpoint_magic, sizeof checkpoint_magic);
   w.put(checkpoint_version);
+  w.put(std::uint64_t(0));  // file size, filled in below
   w.put(std::uint32_t(D));
   w.put(std::uint32_t(sizeof(S)));
   w.put(n);
@@ -96,11 +137,19 @@ void write_checkpoint(const std::filesystem::path& path, const St& s) {
   w.put(double(s.time));
   w.put(std::int64_t(s.step));
   w.put(double(s.dt));
-  w.put(std::int64_t(s.list_builds));
-  w.put(std::int64_t(s.reorders));
-  for (double v : {double(s.params.spacing), double(s.params.re_over_l0), double(s.params.density),
-                   double(s.params.sound_speed), double(s.params.courant), double(s.params.beta)})
-    w.put(v);
+  w.put(std::int64_t(s.neighbors.builds()));
+  w.put(std::int64_t(s.neighbors.reorders()));
+  w.put(std::uint64_t(components.size()));
+  for (const auto& [slot, name] : components) {
+    w.put_string(slot);
+    w.put_string(name);
+  }
+  const auto keys = detail::parameter_keys(s);
+  w.put(std::uint64_t(keys.size()));
+  for (const auto& [key, value] : keys) {
+    w.put_string(key);
+    w.put(value);
+  }
   for (const auto& m : s.moving_walls) {
     for (int d = 0; d < D; ++d) w.put(double(m.velocity[d]));
     w.put(double(m.start));
@@ -114,16 +163,19 @@ void write_checkpoint(const std::filesystem::path& path, const St& s) {
   w.put_bytes(P.kind.data(), n);
   w.put_bytes(P.motion.data(), n);
   w.put_bytes(P.id.data(), sizeof(std::int64_t) * n);
-  w.put_bytes(s.x_at_list.data(), sizeof(S) * D * n);
+  w.put_bytes(s.neighbors.positions_at_build().data(), sizeof(S) * D * n);
+  const std::uint64_t size = w.buf.size() + sizeof(std::uint64_t);
+  std::memcpy(w.buf.data() + sizeof checkpoint_magic + sizeof checkpoint_version, &size, sizeof size);
   w.put(detail::fnv1a(w.buf.data(), w.buf.size()));
   AtomicFile f(path, std::ios::out | std::ios::binary);
   f.stream().write(w.buf.data(), static_cast<std::streamsize>(w.buf.size()));
   f.commit();
 }
 
-/// Loads a checkpoint into `s` (built with the same case and parameters).
+/// Loads a checkpoint into `s` (built with the same case, model and parameters).
 template <class St>
-void read_checkpoint(const std::filesystem::path& path, St& s) {
+void read_checkpoint(const std::filesystem::path& path, St& s,
+                     const std::vector<std::pair<std::string, std::string>>& components) {
   constexpr int D = St::D;
   using S = typename St::S;
   const std::string file = path.string();
@@ -138,20 +190,19 @@ void read_checkpoint(const std::filesystem::path& path, St& s) {
   if (version != checkpoint_version || magic[7] != checkpoint_magic[7])
     throw InvalidArgument("checkpoint " + file + " has version " + std::to_string(version) + "; this build reads version " +
                           std::to_string(checkpoint_version));
-  if (buf.size() < sizeof(std::uint64_t) + r.position()) throw InvalidArgument("checkpoint " + file + " is truncated");
+  const auto size = r.get<std::uint64_t>();
+  if (buf.size() < size)
+    throw InvalidArgument("checkpoint " + file + " is truncated (" + std::to_string(buf.size()) + " of " +
+                          std::to_string(size) + " bytes)");
   std::uint64_t stored;
   std::memcpy(&stored, buf.data() + buf.size() - sizeof stored, sizeof stored);
+  if (buf.size() != size || detail::fnv1a(buf.data(), buf.size() - 8) != stored)
+    throw InvalidArgument("checkpoint " + file + " is corrupted (checksum mismatch)");
   const auto dim = r.get<std::uint32_t>(), bytes = r.get<std::uint32_t>();
   const auto n = r.get<std::uint64_t>(), walls = r.get<std::uint64_t>();
   if (dim != D || bytes != sizeof(S))
     throw InvalidArgument("checkpoint " + file + " holds a " + std::to_string(dim) + "D state of " + std::to_string(bytes) +
                           "-byte scalars; this run is " + std::to_string(D) + "D with " + std::to_string(sizeof(S)));
-  const std::size_t expected = r.position() + 5 * 8 + 6 * 8 + walls * (D + 2) * 8 + n * (3 * D * sizeof(S) + 3 * sizeof(S) + 2 + 8) + 8;
-  if (buf.size() < expected)
-    throw InvalidArgument("checkpoint " + file + " is truncated (" + std::to_string(buf.size()) + " of " +
-                          std::to_string(expected) + " bytes)");
-  if (buf.size() != expected || detail::fnv1a(buf.data(), buf.size() - 8) != stored)
-    throw InvalidArgument("checkpoint " + file + " is corrupted (checksum mismatch)");
   if (n != s.particles.size() || walls != s.moving_walls.size())
     throw InvalidArgument("checkpoint " + file + " holds " + std::to_string(n) + " particles and " + std::to_string(walls) +
                           " moving walls; this case has " + std::to_string(s.particles.size()) + " and " +
@@ -160,15 +211,30 @@ void read_checkpoint(const std::filesystem::path& path, St& s) {
   const auto step = r.get<std::int64_t>();
   const double dt = r.get<double>();
   const auto builds = r.get<std::int64_t>(), reorders = r.get<std::int64_t>();
-  const char* names[6] = {"spacing", "re/l0", "density", "sound speed", "Courant number", "beta"};
-  const double now[6] = {double(s.params.spacing), double(s.params.re_over_l0), double(s.params.density),
-                         double(s.params.sound_speed), double(s.params.courant), double(s.params.beta)};
-  for (int k = 0; k < 6; ++k) {
+  const auto ncomp = r.get<std::uint64_t>();
+  for (std::uint64_t k = 0; k < ncomp; ++k) {
+    const std::string slot = r.get_string(), name = r.get_string();
+    std::string now = "(none)";
+    for (const auto& c : components)
+      if (c.first == slot) now = c.second;
+    if (now != name)
+      throw InvalidArgument("checkpoint " + file + " was written with " + slot + " '" + name + "', this run uses '" + now +
+                            "': restart with the model of the original run");
+  }
+  const auto keys_now = detail::parameter_keys(s);
+  const auto nkeys = r.get<std::uint64_t>();
+  if (nkeys != keys_now.size())
+    throw InvalidArgument("checkpoint " + file + " lists " + std::to_string(nkeys) + " parameters, this run has " +
+                          std::to_string(keys_now.size()) + ": restart with the model of the original run");
+  for (std::uint64_t k = 0; k < nkeys; ++k) {
+    const std::string key = r.get_string();
     const double v = r.get<double>();
-    if (v != now[k]) {
+    const auto& [key_now, v_now] = keys_now[k];
+    const bool same = v == v_now || (v != v && v_now != v_now);  // NaN (unset) equals NaN here
+    if (key != key_now || !same) {
       std::ostringstream m;
-      m << "checkpoint " << file << " was written with " << names[k] << " = " << v << ", this run has " << now[k]
-        << ": restart with the parameters of the original run";
+      m << "checkpoint " << file << " was written with " << key << " = " << v << ", this run has " << key_now << " = "
+        << v_now << ": restart with the parameters of the original run";
       throw InvalidArgument(m.str());
     }
   }
@@ -178,6 +244,8 @@ void read_checkpoint(const std::filesystem::path& path, St& s) {
     m.stop = S(r.get<double>());
   }
   auto& P = s.particles;
+  const std::size_t arrays = n * (3 * D * sizeof(S) + 3 * sizeof(S) + 2 + 8);
+  if (r.position() + arrays + 8 != buf.size()) throw InvalidArgument("checkpoint " + file + " is corrupted (wrong size)");
   r.get_bytes(P.x.data(), sizeof(S) * D * n);
   r.get_bytes(P.u.data(), sizeof(S) * D * n);
   r.get_bytes(P.p.data(), sizeof(S) * n);
@@ -186,14 +254,12 @@ void read_checkpoint(const std::filesystem::path& path, St& s) {
   r.get_bytes(P.kind.data(), n);
   r.get_bytes(P.motion.data(), n);
   r.get_bytes(P.id.data(), sizeof(std::int64_t) * n);
-  s.x_at_list.resize(D, static_cast<Eigen::Index>(n));
-  r.get_bytes(s.x_at_list.data(), sizeof(S) * D * n);
+  VecField<D, S> x_at_build(D, static_cast<Eigen::Index>(n));
+  r.get_bytes(x_at_build.data(), sizeof(S) * D * n);
   s.time = S(time);
   s.step = long(step);
   s.dt = S(dt);
-  s.list_builds = long(builds);
-  s.reorders = long(reorders);
-  s.rebuild_list_at_saved_positions();
+  s.neighbors.restore(x_at_build, long(builds), long(reorders));
 }
 
 }  // namespace mps::io

@@ -2,6 +2,7 @@
 // A small ordered JSON object writer for run records (run.json). Values are
 // serialised when set; non-finite numbers become null (JSON has no NaN).
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -66,9 +67,10 @@ class JsonObject {
 
   static std::string number(double v) {
     if (!std::isfinite(v)) return "null";
+    // The shortest text that reads back as the same double (std::to_chars).
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
   }
 
  private:

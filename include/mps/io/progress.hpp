@@ -2,6 +2,7 @@
 // A progress line on stderr for long runs, at most once per wall-clock second:
 // simulated time, step, dt, particles, throughput and an ETA.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -19,7 +20,7 @@ class Progress {
     last_ = now;
     const double elapsed = std::chrono::duration<double>(now - start_).count();
     const double fraction = end_ > 0 ? t / end_ : 1.0;
-    const double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
+    const double eta = fraction > 0 ? std::max(0.0, elapsed * (1.0 - fraction) / fraction) : 0.0;  // never "-0 s"
     const double rate = elapsed > 0 ? double(particles) * double(step) / elapsed : 0.0;
     std::fprintf(out_, "t = %.4f / %.4f s  step %ld  dt = %.3e s  N = %zu  %.2f M particle-steps/s  ETA %.0f s\n", t,
                  end_, step, dt, particles, rate * 1e-6, eta);

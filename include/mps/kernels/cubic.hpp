@@ -6,7 +6,7 @@
 #include <concepts>
 #include <string_view>
 
-#include "mps/core/concepts.hpp"
+#include "mps/kernels/concept.hpp"
 #include "mps/core/error.hpp"
 
 namespace mps::kernels {
@@ -32,6 +32,6 @@ struct Cubic {
   S inv_re;
 };
 
-static_assert(Kernel<Cubic<>>);
+static_assert(kernels::Kernel<Cubic<>>);
 
 }  // namespace mps::kernels

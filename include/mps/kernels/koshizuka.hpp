@@ -8,7 +8,7 @@
 #include <limits>
 #include <string_view>
 
-#include "mps/core/concepts.hpp"
+#include "mps/kernels/concept.hpp"
 #include "mps/core/error.hpp"
 
 namespace mps::kernels {
@@ -33,6 +33,6 @@ struct Koshizuka {
   S re;
 };
 
-static_assert(Kernel<Koshizuka<>>);
+static_assert(kernels::Kernel<Koshizuka<>>);
 
 }  // namespace mps::kernels

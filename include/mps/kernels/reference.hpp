@@ -13,7 +13,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "mps/core/concepts.hpp"
+#include "mps/kernels/concept.hpp"
 #include "mps/core/error.hpp"
 #include "mps/core/vec.hpp"
 
@@ -27,7 +27,7 @@ struct Reference {
 
 /// Discrete n0 and lambda of a fully supported particle of the D-dimensional
 /// regular lattice of spacing l0.
-template <int D, Kernel K>
+template <int D, kernels::Kernel K>
   requires Dimension<D>
 [[nodiscard]] Reference<typename K::scalar> lattice_reference(const K& w, typename K::scalar l0) {
   using S = typename K::scalar;
@@ -76,7 +76,7 @@ S radial_integral(S re, F f) {
 }  // namespace detail
 
 /// Continuous n0 and lambda (SPEC eq. 4 and 10) for a lattice of spacing l0.
-template <int D, Kernel K>
+template <int D, kernels::Kernel K>
   requires Dimension<D>
 [[nodiscard]] Reference<typename K::scalar> integral_reference(const K& w, typename K::scalar l0) {
   using S = typename K::scalar;

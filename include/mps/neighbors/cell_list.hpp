@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #ifdef _OPENMP
@@ -23,6 +24,7 @@
 #endif
 
 #include "mps/core/error.hpp"
+#include "mps/neighbors/concept.hpp"
 #include "mps/neighbors/neighbor_list.hpp"
 
 namespace mps::neighbors {
@@ -32,6 +34,7 @@ template <int D, std::floating_point S = double>
 class CellList {
  public:
   using Point = Vec<D, S>;
+  static constexpr std::string_view name = "cell list (counting sort, CSR)";
 
   /// A grid over the closed box [lo, hi] with cells of edge at least `cell_size`.
   CellList(const Point& lo, const Point& hi, S cell_size) : lo_(lo), hi_(hi), h_(cell_size) {
@@ -100,16 +103,6 @@ class CellList {
   /// Particle indices ordered by cell (row-major, x fastest): a permutation
   /// that `Particles::permute` can apply to improve memory locality.
   [[nodiscard]] const std::vector<Index>& cell_order() const noexcept { return sorted_; }
-  [[nodiscard]] const std::vector<Index>& cell_of() const noexcept { return cell_of_; }
-
-  /// Calls f(j) for every point j in the 3^D cells around cell `c` (the
-  /// candidates of a point in that cell; includes the point itself).
-  template <class F>
-  void for_each_candidate(Index c, F&& f) const {
-    for_each_range(c, [&](Index b, Index e) {
-      for (Index k = b; k < e; ++k) f(sorted_[k]);
-    });
-  }
 
   /// Calls f(begin, end) for each run [begin, end) of cell_order() that holds
   /// the candidates around cell `c`: one run per stencil row, because the three
@@ -214,5 +207,7 @@ class CellList {
   std::vector<Index> cell_start_, cursor_, cell_of_, sorted_;
   std::vector<std::vector<Index>> local_;
 };
+
+static_assert(NeighborSearch<CellList<2>, 2, double>);
 
 }  // namespace mps::neighbors

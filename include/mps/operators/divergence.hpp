@@ -1,32 +1,38 @@
 #pragma once
-// MPS divergence, standard sign (SPEC sec. 2.4; the printed eq. 8 is sign-inverted):
-//   <div u>_i = d/n0 sum_j (u_j - u_i).(r_j - r_i) / |r_j - r_i|^2  W_ij
+// MPS divergence (Koshizuka & Oka 1996), standard sign:
+//   <div u>_i = d/n0 sum_j (u_j - u_i).r_ij / |r_ij|^2  w_ij
 
-#include "mps/operators/common.hpp"
+#include "mps/operators/gradient.hpp"
 
 namespace mps::operators {
 
-template <int D, std::floating_point S, Kernel K, ParticleFilter F = All>
-void divergence(const VecField<D, S>& x, const NeighborList& nl, const K& w, const VecField<D, S>& u, S n0,
-                ScalarField<S>& out, const F& active = {}) {
-  const auto np = static_cast<std::ptrdiff_t>(nl.size());
-  out.resize(np);
-  const S scale = S(D) / n0;
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < np; ++i) {
-    S div = 0;
-    if (active(static_cast<std::size_t>(i))) {
-      const Vec<D, S> xi = x.col(i);
-      const Vec<D, S> ui = u.col(i);
-      for (const Index j : nl[static_cast<std::size_t>(i)]) {
-        if (!active(j)) continue;
-        const Vec<D, S> rij = x.col(j) - xi;
-        const S r2 = rij.squaredNorm();
-        div += (u.col(j) - ui).dot(rij) * w(std::sqrt(r2)) / r2;
-      }
-    }
-    out[i] = scale * div;
+/// Pair term of the divergence at particle i: sum += (u_j - u_i).r_ij w_ij / r_ij^2.
+template <int D, std::floating_point S>
+struct DivergenceSum {
+  const VecField<D, S>& u;
+  Vec<D, S> u_i;
+  S sum = 0;
+
+  DivergenceSum(const VecField<D, S>& f, std::size_t i) : u(f), u_i(f.col(static_cast<Eigen::Index>(i))) {}
+  template <class P>
+  void operator()(const P& p) {
+    sum += (u.col(p.j) - u_i).dot(p.r) * p.w / p.r2;
   }
+};
+
+/// <div u>_i of every target (0 for the others) over the neighbours `take` admits.
+template <class Ctx, ParticleFilter T = All, ParticleFilter F = All>
+void divergence(const Ctx& c, const VecField<Ctx::dimension, typename Ctx::scalar>& u, ScalarField<typename Ctx::scalar>& out,
+                const T& targets = {}, const F& take = {}) {
+  constexpr int D = Ctx::dimension;
+  using S = typename Ctx::scalar;
+  const S scale = gradient_scale<D>(c.n0);
+  out.setZero(static_cast<Eigen::Index>(c.size()));
+  for_each_target(c.size(), targets, [&](std::size_t i) {
+    DivergenceSum<D, S> s(u, i);
+    c.for_each_pair(i, take, s);
+    out[static_cast<Eigen::Index>(i)] = scale * s.sum;
+  });
 }
 
 }  // namespace mps::operators

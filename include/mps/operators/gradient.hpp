@@ -1,65 +1,90 @@
 #pragma once
-// MPS gradient, standard sign (Koshizuka & Oka 1996; SPEC sec. 2.3, which
-// flags the printed eq. 7 as sign-inverted):
-//   <grad phi>_i = d/n0 sum_j (phi_j - phi_i) (r_j - r_i) / |r_j - r_i|^2  W_ij
-// and the minimum-pressure variant (Koshizuka et al. 1998), where phi_i is
-// replaced by phi_hat_i = min of phi over i and its neighbours within re, so
-// that every pair term is repulsive for pressure.
+// MPS gradient (Koshizuka & Oka 1996, eq. 7), standard sign:
+//   <grad phi>_i = d/n0 sum_j (phi_j - phi_i) r_ij / |r_ij|^2  w_ij
+// its minimum form (Koshizuka et al. 1998), where phi_i is replaced by
+// phi_hat_i = min(phi_i, phi_j : r_ij < re) so that every pair term of the
+// pressure gradient is repulsive, and the gradient of a vector field (the
+// velocity-gradient tensor of the SPS model, Gotoh et al. 2001).
 
 #include <algorithm>
 
-#include "mps/operators/common.hpp"
+#include "mps/operators/context.hpp"
 
 namespace mps::operators {
 
-template <int D, std::floating_point S, Kernel K, ParticleFilter F = All>
-void gradient(const VecField<D, S>& x, const NeighborList& nl, const K& w, const ScalarField<S>& phi, S n0,
-              VecField<D, S>& out, const F& active = {}) {
-  const auto np = static_cast<std::ptrdiff_t>(nl.size());
-  out.resize(D, np);
-  const S scale = S(D) / n0;
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < np; ++i) {
-    Vec<D, S> g = Vec<D, S>::Zero();
-    if (active(static_cast<std::size_t>(i))) {
-      const Vec<D, S> xi = x.col(i);
-      for (const Index j : nl[static_cast<std::size_t>(i)]) {
-        if (!active(j)) continue;
-        const Vec<D, S> rij = x.col(j) - xi;
-        const S r2 = rij.squaredNorm();
-        g += ((phi[j] - phi[i]) * w(std::sqrt(r2)) / r2) * rij;
-      }
-    }
-    out.col(i) = scale * g;
-  }
+/// Normalisation d / n0 of the gradient and the divergence.
+template <int D, std::floating_point S>
+[[nodiscard]] constexpr S gradient_scale(S n0) noexcept {
+  return S(D) / n0;
 }
 
-/// Gradient with the minimum substitution phi_i -> min(phi_i, phi_j : r_ij < re).
-template <int D, std::floating_point S, Kernel K, ParticleFilter F = All>
-void gradient_min(const VecField<D, S>& x, const NeighborList& nl, const K& w, const ScalarField<S>& phi, S n0,
-                  VecField<D, S>& out, const F& active = {}) {
-  const auto np = static_cast<std::ptrdiff_t>(nl.size());
-  out.resize(D, np);
-  const S scale = S(D) / n0;
-  const S re2 = w.radius() * w.radius();
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < np; ++i) {
-    Vec<D, S> g = Vec<D, S>::Zero();
-    if (active(static_cast<std::size_t>(i))) {
-      const Vec<D, S> xi = x.col(i);
-      const auto list = nl[static_cast<std::size_t>(i)];
-      S phi_hat = phi[i];
-      for (const Index j : list)
-        if (active(j) && (x.col(j) - xi).squaredNorm() < re2) phi_hat = std::min(phi_hat, phi[j]);
-      for (const Index j : list) {
-        if (!active(j)) continue;
-        const Vec<D, S> rij = x.col(j) - xi;
-        const S r2 = rij.squaredNorm();
-        g += ((phi[j] - phi_hat) * w(std::sqrt(r2)) / r2) * rij;
-      }
-    }
-    out.col(i) = scale * g;
+/// Pair term of the gradient of a scalar field about the value `phi_i` (the
+/// particle's own value, or phi_hat for the minimum form):
+/// sum += (phi_j - phi_i) w_ij / r_ij^2 r_ij.
+template <int D, std::floating_point S>
+struct GradientSum {
+  const ScalarField<S>& phi;
+  S phi_i;
+  Vec<D, S> sum = Vec<D, S>::Zero();
+
+  template <class P>
+  void operator()(const P& p) {
+    sum += ((phi[p.j] - phi_i) * p.w / p.r2) * p.r;
   }
+};
+
+/// Pair term of the gradient of a vector field u at particle i, a D x D tensor
+/// (row a: grad u_a): sum += (w_ij / r_ij^2) (u_j - u_i) r_ij^T.
+template <int D, std::floating_point S>
+struct TensorGradientSum {
+  const VecField<D, S>& u;
+  Vec<D, S> u_i;
+  Eigen::Matrix<S, D, D> sum = Eigen::Matrix<S, D, D>::Zero();
+
+  TensorGradientSum(const VecField<D, S>& f, std::size_t i) : u(f), u_i(f.col(static_cast<Eigen::Index>(i))) {}
+  template <class P>
+  void operator()(const P& p) {
+    sum.noalias() += (p.w / p.r2) * (u.col(p.j) - u_i) * p.r.transpose();
+  }
+};
+
+/// phi_hat_i = min(phi_i, phi_j) over the neighbours `take` admits within re.
+template <class Ctx, ParticleFilter F>
+[[nodiscard]] typename Ctx::scalar neighbourhood_min(const Ctx& c, std::size_t i, const ScalarField<typename Ctx::scalar>& phi,
+                                                     const F& take) {
+  auto m = phi[static_cast<Eigen::Index>(i)];
+  c.for_each_within(i, c.w.radius(), take, [&](Index j, const auto&, auto) { m = std::min(m, phi[j]); });
+  return m;
+}
+
+/// <grad phi>_i of every target (zero for the others) over the neighbours `take` admits.
+template <class Ctx, ParticleFilter T = All, ParticleFilter F = All>
+void gradient(const Ctx& c, const ScalarField<typename Ctx::scalar>& phi, VecField<Ctx::dimension, typename Ctx::scalar>& out,
+              const T& targets = {}, const F& take = {}) {
+  constexpr int D = Ctx::dimension;
+  using S = typename Ctx::scalar;
+  const S scale = gradient_scale<D>(c.n0);
+  out.setZero(D, static_cast<Eigen::Index>(c.size()));
+  for_each_target(c.size(), targets, [&](std::size_t i) {
+    GradientSum<D, S> g{phi, phi[static_cast<Eigen::Index>(i)]};
+    c.for_each_pair(i, take, g);
+    out.col(static_cast<Eigen::Index>(i)) = scale * g.sum;
+  });
+}
+
+/// The minimum form: phi_i -> phi_hat_i (Koshizuka et al. 1998).
+template <class Ctx, ParticleFilter T = All, ParticleFilter F = All>
+void gradient_min(const Ctx& c, const ScalarField<typename Ctx::scalar>& phi,
+                  VecField<Ctx::dimension, typename Ctx::scalar>& out, const T& targets = {}, const F& take = {}) {
+  constexpr int D = Ctx::dimension;
+  using S = typename Ctx::scalar;
+  const S scale = gradient_scale<D>(c.n0);
+  out.setZero(D, static_cast<Eigen::Index>(c.size()));
+  for_each_target(c.size(), targets, [&](std::size_t i) {
+    GradientSum<D, S> g{phi, neighbourhood_min(c, i, phi, take)};
+    c.for_each_pair(i, take, g);
+    out.col(static_cast<Eigen::Index>(i)) = scale * g.sum;
+  });
 }
 
 }  // namespace mps::operators

@@ -1,49 +1,52 @@
 #pragma once
-// MPS Laplacian, standard sign (Koshizuka & Oka 1996; SPEC eq. 9 with the sign
-// corrected as SPEC sec. 2.5 notes):
-//   <lap phi>_i = 2d/(lambda n0) sum_j (phi_j - phi_i) W_ij
-// for a scalar field, and component-wise for a vector field.
+// MPS Laplacian (Koshizuka & Oka 1996, eq. 10), standard sign:
+//   <lap phi>_i = 2d/(lambda n0) sum_j (phi_j - phi_i) w_ij
+// for a scalar field, and component-wise for a vector field (viscous diffusion).
 
-#include "mps/operators/common.hpp"
+#include "mps/operators/context.hpp"
 
 namespace mps::operators {
 
-template <int D, std::floating_point S, Kernel K, ParticleFilter F = All>
-void laplacian(const VecField<D, S>& x, const NeighborList& nl, const K& w, const ScalarField<S>& phi, S n0, S lambda,
-               ScalarField<S>& out, const F& active = {}) {
-  const auto np = static_cast<std::ptrdiff_t>(nl.size());
-  out.resize(np);
-  const S scale = S(2 * D) / (lambda * n0);
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < np; ++i) {
-    S sum = 0;
-    if (active(static_cast<std::size_t>(i))) {
-      const Vec<D, S> xi = x.col(i);
-      for (const Index j : nl[static_cast<std::size_t>(i)])
-        if (active(j)) sum += (phi[j] - phi[i]) * w((x.col(j) - xi).norm());
-    }
-    out[i] = scale * sum;
-  }
+/// Normalisation 2d / (lambda n0) of the Laplacian.
+template <int D, std::floating_point S>
+[[nodiscard]] constexpr S laplacian_scale(S n0, S lambda) noexcept {
+  return S(2 * D) / (lambda * n0);
 }
 
-/// Vector Laplacian (each component separately), e.g. for viscous diffusion.
-template <int D, std::floating_point S, Kernel K, ParticleFilter F = All>
-void laplacian(const VecField<D, S>& x, const NeighborList& nl, const K& w, const VecField<D, S>& u, S n0, S lambda,
-               VecField<D, S>& out, const F& active = {}) {
-  const auto np = static_cast<std::ptrdiff_t>(nl.size());
-  out.resize(D, np);
-  const S scale = S(2 * D) / (lambda * n0);
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < np; ++i) {
-    Vec<D, S> sum = Vec<D, S>::Zero();
-    if (active(static_cast<std::size_t>(i))) {
-      const Vec<D, S> xi = x.col(i);
-      const Vec<D, S> ui = u.col(i);
-      for (const Index j : nl[static_cast<std::size_t>(i)])
-        if (active(j)) sum += (u.col(j) - ui) * w((x.col(j) - xi).norm());
-    }
-    out.col(i) = scale * sum;
+/// Pair term of the Laplacian at particle i: sum += (phi_j - phi_i) w_ij.
+/// Field is a ScalarField or a VecField.
+template <class Field>
+struct LaplacianSum {
+  using value_type = typename detail::element<Field>::type;
+  const Field& phi;
+  value_type phi_i;
+  value_type sum = detail::element<Field>::zero();
+
+  LaplacianSum(const Field& f, std::size_t i) : phi(f), phi_i(detail::value_at(f, i)) {}
+  template <class P>
+  void operator()(const P& p) {
+    sum += (detail::value_at(phi, p.j) - phi_i) * p.w;
   }
+};
+
+/// <lap phi>_i of every target (0 for the others) over the neighbours `take` admits.
+template <class Ctx, class Field, ParticleFilter T = All, ParticleFilter F = All>
+void laplacian(const Ctx& c, const Field& phi, Field& out, const T& targets = {}, const F& take = {}) {
+  constexpr int D = Ctx::dimension;
+  using S = typename Ctx::scalar;
+  const S scale = laplacian_scale<D>(c.n0, c.lambda);
+  if constexpr (std::same_as<Field, ScalarField<S>>)
+    out.setZero(static_cast<Eigen::Index>(c.size()));
+  else
+    out.setZero(D, static_cast<Eigen::Index>(c.size()));
+  for_each_target(c.size(), targets, [&](std::size_t i) {
+    LaplacianSum<Field> s(phi, i);
+    c.for_each_pair(i, take, s);
+    if constexpr (std::same_as<Field, ScalarField<S>>)
+      out[static_cast<Eigen::Index>(i)] = scale * s.sum;
+    else
+      out.col(static_cast<Eigen::Index>(i)) = scale * s.sum;
+  });
 }
 
 }  // namespace mps::operators

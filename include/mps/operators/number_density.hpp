@@ -1,25 +1,30 @@
 #pragma once
-// Particle number density, SPEC eq. (3): n_i = sum_{j != i} W(|r_j - r_i|, re).
+// Particle number density (Koshizuka & Oka 1996, eq. 5):
+//   n_i = sum_{j != i} w(|r_j - r_i|).
 
-#include "mps/operators/common.hpp"
+#include "mps/operators/context.hpp"
 
 namespace mps::operators {
 
-template <int D, std::floating_point S, Kernel K, ParticleFilter F = All>
-void number_density(const VecField<D, S>& x, const NeighborList& nl, const K& w, ScalarField<S>& n,
-                    const F& active = {}) {
-  const auto np = static_cast<std::ptrdiff_t>(nl.size());
-  n.resize(np);
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < np; ++i) {
-    S sum = 0;
-    if (active(static_cast<std::size_t>(i))) {
-      const Vec<D, S> xi = x.col(i);
-      for (const Index j : nl[static_cast<std::size_t>(i)])
-        if (active(j)) sum += w((x.col(j) - xi).norm());
-    }
-    n[i] = sum;
+/// Pair term of the number density: sum += w_ij.
+template <std::floating_point S>
+struct NumberDensitySum {
+  S sum = 0;
+  template <class P>
+  void operator()(const P& p) noexcept {
+    sum += p.w;
   }
+};
+
+/// n_i of every target (0 for the others), over the neighbours `take` admits.
+template <class Ctx, ParticleFilter T = All, ParticleFilter F = All>
+void number_density(const Ctx& c, ScalarField<typename Ctx::scalar>& n, const T& targets = {}, const F& take = {}) {
+  n.setZero(static_cast<Eigen::Index>(c.size()));
+  for_each_target(c.size(), targets, [&](std::size_t i) {
+    NumberDensitySum<typename Ctx::scalar> s;
+    c.for_each_pair(i, take, s);
+    n[static_cast<Eigen::Index>(i)] = s.sum;
+  });
 }
 
 }  // namespace mps::operators

@@ -3,21 +3,22 @@
 
 #include <string_view>
 
-#include "mps/operators/common.hpp"
+#include "mps/core/parameter.hpp"
+#include "mps/operators/context.hpp"
 
 namespace mps::turbulence {
 
 struct None {
   static constexpr std::string_view name = "none";
   static constexpr bool enabled = false;
+  using parameters = NoParameters;
 
-  /// Takes (and ignores) a model constant, like every turbulence model.
-  explicit constexpr None(double = 0) noexcept {}
+  explicit constexpr None(const parameters& = {}) noexcept {}
 
-  template <int D, std::floating_point S, Kernel K, operators::ParticleFilter F>
-  void eddy_viscosity(const VecField<D, S>&, const neighbors::NeighborList&, const K&, const VecField<D, S>&, S, S,
-                      ScalarField<S>& nu_t, const F&) const {
-    nu_t.setZero();
+  template <class Ctx, operators::ParticleFilter T, operators::ParticleFilter F>
+  void eddy_viscosity(const Ctx& c, const VecField<Ctx::dimension, typename Ctx::scalar>&, typename Ctx::scalar,
+                      const T&, const F&, ScalarField<typename Ctx::scalar>& nu_t) const {
+    nu_t.setZero(static_cast<Eigen::Index>(c.size()));
   }
 };
 

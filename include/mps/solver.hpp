@@ -1,26 +1,39 @@
 #pragma once
-// The WC-MPS solver: composes the components a model names, validates the
+// The solver: composes the components a model names, validates the
 // parameters once, owns the time loop and calls observers on a schedule.
 //
 //   mps::Solver<mps::model<2>> sim(particles, params);
 //   sim.every(0.01, [](const auto& s) { /* write a frame, a probe row */ });
 //   sim.run_until(1.0);
 //
-// step() stays public for users who drive the loop themselves.
+// step() stays public for users who drive the loop themselves. The solver
+// prints nothing: warnings() returns what validation found suspicious, for the
+// caller (mps::harness prints them and records them in run.json).
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <functional>
-#include <iostream>
 #include <sstream>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
-#include "mps/core/concepts.hpp"
+#include "mps/boundary/concept.hpp"
+#include "mps/eos/concept.hpp"
+#include "mps/free_surface/concept.hpp"
+#include "mps/geometry/domain.hpp"
+#include "mps/integrators/concept.hpp"
 #include "mps/io/checkpoint.hpp"
-#include "mps/solver/model.hpp"
-#include "mps/solver/state.hpp"
+#include "mps/kernels/concept.hpp"
+#include "mps/model.hpp"
+#include "mps/neighbors/concept.hpp"
+#include "mps/parameters.hpp"
+#include "mps/pressure/concept.hpp"
+#include "mps/state.hpp"
+#include "mps/turbulence/concept.hpp"
 
 namespace mps {
 
@@ -30,25 +43,47 @@ class Solver {
   static constexpr int D = Model::dimension;
   using S = typename Model::scalar;
   using model_type = Model;
-  using state_type = solver::State<Model>;
+  using state_type = State<Model>;
+  using parameters_type = Parameters<Model>;
   using Observer = std::function<void(const Solver&)>;
 
   static_assert(Dimension<D>, "Model::dimension must be 2 or 3");
-  static_assert(Kernel<typename Model::kernel>, "Model::kernel must satisfy mps::Kernel (see core/concepts.hpp)");
+  static_assert(kernels::Kernel<typename Model::kernel>,
+                "Model::kernel must satisfy mps::kernels::Kernel (see mps/kernels/concept.hpp)");
   static_assert(std::same_as<typename Model::kernel::scalar, S>, "Model::kernel must use the model's scalar type");
-  static_assert(EquationOfState<typename Model::eos>, "Model::eos must satisfy mps::EquationOfState");
-  static_assert(FreeSurfaceTest<typename Model::free_surface, S>, "Model::free_surface must satisfy mps::FreeSurfaceTest");
-  static_assert(TurbulenceModel<typename Model::turbulence>, "Model::turbulence must satisfy mps::TurbulenceModel");
-  static_assert(BoundaryHandler<typename Model::boundary>, "Model::boundary must satisfy mps::BoundaryHandler");
-  static_assert(NeighborSearch<typename Model::neighbors, D, S>, "Model::neighbors must satisfy mps::NeighborSearch");
-  static_assert(requires(const typename Model::integrator& i, state_type& st) { i.step(st); },
-                "Model::integrator must provide step(State&)");
+  static_assert(eos::EquationOfState<typename Model::eos>,
+                "Model::eos must satisfy mps::eos::EquationOfState (see mps/eos/concept.hpp)");
+  static_assert(free_surface::FreeSurfaceTest<typename Model::free_surface, S>,
+                "Model::free_surface must satisfy mps::free_surface::FreeSurfaceTest (see mps/free_surface/concept.hpp)");
+  static_assert(turbulence::TurbulenceModel<typename Model::turbulence, typename state_type::context_type>,
+                "Model::turbulence must satisfy mps::turbulence::TurbulenceModel (see mps/turbulence/concept.hpp)");
+  static_assert(boundary::BoundaryHandler<typename Model::boundary, state_type>,
+                "Model::boundary must satisfy mps::boundary::BoundaryHandler (see mps/boundary/concept.hpp)");
+  static_assert(pressure::PressureScheme<typename Model::pressure, state_type>,
+                "Model::pressure must satisfy mps::pressure::PressureScheme (see mps/pressure/concept.hpp)");
+  static_assert(integrators::Integrator<typename Model::integrator, state_type>,
+                "Model::integrator must satisfy mps::integrators::Integrator (see mps/integrators/concept.hpp)");
+  static_assert(neighbors::NeighborProvider<typename Model::neighbors, D, S>,
+                "Model::neighbors must satisfy mps::neighbors::NeighborProvider (see mps/neighbors/concept.hpp)");
 
-  Solver(Particles<D, S> particles, solver::Parameters<D, S> params,
-         std::vector<boundary::MovingWall<D, S>> moving_walls = {})
-      : state_(prepare(std::move(particles), params, moving_walls), params_, moving_walls) {
-    state_.update_neighbors();
+  /// Validates the parameters (InvalidArgument naming the first bad one) and
+  /// the particles, then builds the first neighbour list.
+  Solver(Particles<D, S> particles, parameters_type params, std::vector<boundary::MovingWall<D, S>> moving_walls = {})
+      : params_(std::move(params)),
+        state_(prepare(std::move(particles), moving_walls), params_, moving_walls),
+        integrator_(params_.integrator) {
+    refresh_neighbors(state_);
+    state_.pressure.initialize(state_);
     initial_fluid_ = state_.particles.count(Kind::Fluid);
+  }
+
+  /// The slot and component names of the model, e.g. {"kernel", "cubic (...)"}.
+  [[nodiscard]] static std::vector<std::pair<std::string, std::string>> components() {
+    std::vector<std::pair<std::string, std::string>> out;
+    parameters_type{}.for_each_part([&](std::string_view slot, std::string_view name, const auto&) {
+      if (slot != "case") out.emplace_back(slot, name);
+    });
+    return out;
   }
 
   /// Advances one time step.
@@ -56,7 +91,7 @@ class Solver {
     const auto t0 = std::chrono::steady_clock::now();
     integrator_.step(state_);
     auto t1 = std::chrono::steady_clock::now();
-    state_.check_particles();
+    check_particles(state_);
     state_type::lap(state_.pass_seconds.checks, t1);
     wall_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
@@ -73,13 +108,15 @@ class Solver {
   }
 
   /// Writes the full state to a checkpoint file (atomically).
-  void save_checkpoint(const std::filesystem::path& path) const { io::write_checkpoint(path, state_); }
+  void save_checkpoint(const std::filesystem::path& path) const {
+    io::write_checkpoint(path, state_, components());
+  }
 
-  /// Resumes from a checkpoint written by a run of the same case and
-  /// parameters; the run then continues bit-identically (same thread count).
-  /// Call before adding observers.
+  /// Resumes from a checkpoint written by a run of the same case, model and
+  /// parameters; the run then continues bit-identically. Call before adding
+  /// observers.
   void restore(const std::filesystem::path& path) {
-    io::read_checkpoint(path, state_);
+    io::read_checkpoint(path, state_, components());
     for (auto& o : observers_) o.calls = o.interval > 0 ? due(o.interval) : 0;
   }
 
@@ -102,7 +139,8 @@ class Solver {
   [[nodiscard]] const Particles<D, S>& particles() const noexcept { return state_.particles; }
   [[nodiscard]] const state_type& state() const noexcept { return state_; }
   [[nodiscard]] state_type& state() noexcept { return state_; }
-  [[nodiscard]] const solver::Parameters<D, S>& parameters() const noexcept { return params_; }
+  [[nodiscard]] const parameters_type& parameters() const noexcept { return params_; }
+  [[nodiscard]] const typename Model::integrator& integrator() const noexcept { return integrator_; }
   [[nodiscard]] S time() const noexcept { return state_.time; }
   [[nodiscard]] long steps() const noexcept { return state_.step; }
   [[nodiscard]] S dt() const noexcept { return state_.dt; }
@@ -124,30 +162,30 @@ class Solver {
   };
 
   // Validates once, before any allocation that depends on the parameters.
-  Particles<D, S>&& prepare(Particles<D, S>&& p, const solver::Parameters<D, S>& prm,
-                            const std::vector<boundary::MovingWall<D, S>>& walls) {
-    params_ = prm;
+  Particles<D, S>&& prepare(Particles<D, S>&& p, const std::vector<boundary::MovingWall<D, S>>& walls) {
     warnings_ = params_.validate();
-    for (const auto& w : warnings_) std::cerr << w << '\n';
     if (p.count(Kind::Fluid) == 0) throw InvalidArgument("particles: the fluid set is empty; add fluid particles");
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.motion[i] > walls.size()) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto& kinds = Model::boundary::kinds;
+      if (p.kind[i] != Kind::Fluid && std::find(kinds.begin(), kinds.end(), p.kind[i]) == kinds.end()) {
         std::ostringstream m;
-        m << "particles: particle id " << p.id[i] << " follows moving wall " << int(p.motion[i])
-          << " but only " << walls.size() << " moving walls were given";
+        m << "particles: particle id " << p.id[i] << " is a " << to_string(p.kind[i])
+          << " particle, which the boundary '" << Model::boundary::name << "' does not use";
         throw InvalidArgument(m.str());
       }
+      if (p.motion[i] > walls.size()) {
+        std::ostringstream m;
+        m << "particles: particle id " << p.id[i] << " follows moving wall " << int(p.motion[i]) << " but only "
+          << walls.size() << " moving walls were given";
+        throw InvalidArgument(m.str());
+      }
+    }
     bool unset = false;
     for (int d = 0; d < D; ++d) unset = unset || !std::isfinite(params_.domain_lo[d]) || !std::isfinite(params_.domain_hi[d]);
-    if (unset) {
-      // Default domain: the particles' bounding box, with its own height again
-      // above it for splashes.
-      params_.domain_lo = p.x.rowwise().minCoeff();
-      params_.domain_hi = p.x.rowwise().maxCoeff();
-      params_.domain_hi[D - 1] += params_.domain_hi[D - 1] - params_.domain_lo[D - 1];
-    }
+    if (unset) std::tie(params_.domain_lo, params_.domain_hi) = geometry::default_domain(p, params_.spacing);
     for (int d = 0; d < D; ++d)
-      if (!(params_.domain_hi[d] > params_.domain_lo[d])) throw InvalidArgument("parameter domain: need domain_lo < domain_hi on every axis");
+      if (!(params_.domain_hi[d] > params_.domain_lo[d]))
+        throw InvalidArgument("parameter domain: need domain_lo < domain_hi on every axis");
     return std::move(p);
   }
 
@@ -170,10 +208,10 @@ class Solver {
     }
   }
 
-  solver::Parameters<D, S> params_;
+  parameters_type params_;
   std::vector<std::string> warnings_;
   state_type state_;
-  typename Model::integrator integrator_{};
+  typename Model::integrator integrator_;
   std::vector<Scheduled> observers_;
   std::size_t initial_fluid_ = 0;
   double wall_seconds_ = 0;

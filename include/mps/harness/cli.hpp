@@ -1,0 +1,121 @@
+#pragma once
+// Command-line flags for a simulation program, made from the same description
+// as everything else (needs CLI11; the rest of mps does not):
+//
+//   CLI::App cli("my_case: ...");
+//   mps::Parameters<Model> prm;  prm.spacing = 0.01;   // the case's defaults
+//   mps::harness::RunOptions o{.out = "out/my_case", .end_time = 1.0};
+//   mps::harness::add_run_flags(cli, o);
+//   mps::harness::add_parameter_flags(cli, prm);       // one flag per described parameter
+//   return mps::harness::main(cli, argc, argv, [&] { ...; return run.execute(); });
+//
+// A flag's value is checked against its parameter's range when it is parsed:
+// "--beta: must be in (0, 1], got 1.5". Exit codes: see mps/harness/run.hpp.
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <string>
+#include <type_traits>
+
+#include "mps/core/error.hpp"
+#include "mps/core/parameter.hpp"
+#include "mps/harness/run.hpp"
+
+namespace mps::harness {
+
+/// A CLI11 check that the text is a number the spec admits, with a message
+/// naming the range and the unit: "must be a number in (0, inf) m, got 'abc'".
+inline CLI::Validator in_range(const Spec& spec, bool integer = false) {
+  const std::string range = spec.range() + (spec.unit == "-" ? "" : " " + std::string(spec.unit));
+  return CLI::Validator(
+      [spec, range, integer](std::string& s) -> std::string {
+        double v = 0;
+        std::size_t used = 0;
+        try {
+          v = std::stod(s, &used);
+        } catch (...) {
+          used = 0;
+        }
+        if (used != s.size() || s.empty() || !std::isfinite(v) || (integer && v != std::floor(v)))
+          return std::string("must be ") + (integer ? "an integer" : "a number") + " in " + range + ", got '" + s + "'";
+        if (!spec.admits(v)) return "must be in " + range + ", got " + s;
+        return {};
+      },
+      range);
+}
+
+/// A positive length, time, speed... with its unit.
+inline CLI::Validator positive(std::string_view unit) { return in_range(Spec{.unit = unit, .lo = 0, .lo_open = true}); }
+/// A non-negative one.
+inline CLI::Validator non_negative(std::string_view unit) { return in_range(Spec{.unit = unit, .lo = 0}); }
+
+/// --out, --end-time, --vtu-every, --probe-every, --checkpoint-every, --restart, --threads.
+inline void add_run_flags(CLI::App& cli, RunOptions& o) {
+  cli.add_option("--out", o.out, "output folder (created if missing)")->capture_default_str();
+  cli.add_option("--end-time", o.end_time, "simulated time to reach [s]")->check(positive("s"))->capture_default_str();
+  cli.add_option("--vtu-every", o.frame_every, "interval between VTU frames [s] (0: no frames)")
+      ->check(non_negative("s"))
+      ->capture_default_str();
+  cli.add_option("--probe-every", o.probe_every, "interval between probes.csv rows [s] (0: the case's default)")
+      ->check(non_negative("s"))
+      ->capture_default_str();
+  cli.add_option("--checkpoint-every", o.checkpoint_every,
+                 "interval between checkpoints [s] (0: none); checkpoint.mpsc and checkpoint.prev.mpsc in --out")
+      ->check(non_negative("s"))
+      ->capture_default_str();
+  cli.add_option("--restart", o.restart, "resume from this checkpoint file (same case flags as the original run)")
+      ->check(CLI::ExistingFile);
+  cli.add_option("--threads", o.threads, "OpenMP threads (0: all available)")
+      ->check(in_range(Spec{.lo = 0}, true))
+      ->capture_default_str();
+}
+
+/// One flag per described parameter that has a flag name, bound to the
+/// parameter itself (its current value is the default shown by --help).
+template <class Params>
+void add_parameter_flags(CLI::App& cli, Params& p) {
+  p.for_each_part([&](std::string_view slot, std::string_view, auto& part) {
+    for_each_field(part, [&](const Spec& s, auto& value) {
+      if (s.flag.empty()) return;
+      using T = std::remove_cvref_t<decltype(value)>;
+      std::string help(s.label);
+      if (s.unit != "-") help += " [" + std::string(s.unit) + "]";
+      if (!s.note.empty()) help += "; " + std::string(s.note);
+      if (slot != "case") help += " (" + std::string(slot) + ")";
+      const std::string flag = "--" + std::string(s.flag);
+      if constexpr (std::is_same_v<T, bool>) {
+        cli.add_flag(flag, value, help);
+      } else {
+        auto* opt = cli.add_option(flag, value, help + ", in " + s.range())->check(in_range(s, std::is_integral_v<T>));
+        if (!s.may_be_unset) opt->capture_default_str();
+      }
+    });
+  });
+}
+
+/// main() body: parses the flags, runs `body`, and maps errors to exit codes
+/// (1xx bad flags, 2 invalid input, 3 simulation error, 4 I/O or other).
+inline int main(CLI::App& cli, int argc, char** argv, const std::function<int()>& body) {
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e);
+  }
+  try {
+    return body();
+  } catch (const InvalidArgument& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return exit_code::invalid;
+  } catch (const SimulationError& e) {
+    std::cerr << "error: simulation stopped: " << e.what() << '\n';
+    return exit_code::simulation_error;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return exit_code::io_error;
+  }
+}
+
+}  // namespace mps::harness

@@ -1,0 +1,326 @@
+#pragma once
+// The run harness: what a simulation program needs around the solver, so that
+// a user's own main() gets it in a few lines —
+//
+//   mps::harness::RunOptions o{.out = "out/my_case", .end_time = 1.0, .checkpoint_every = 0.1};
+//   mps::Solver<mps::model<2>> sim(particles, params);
+//   mps::harness::Run run("my_case", sim, o);     // restores from o.restart if set
+//   run.probes({"t_s", "front_m"}, [](const auto& s) { return std::vector<double>{s.time(), ...}; }, 0.01);
+//   return run.execute();                         // an exit code (below)
+//
+// - an output folder proven writable before any work;
+// - probes.csv (first column t_s) on a schedule, frames.pvd + VTU frames, and
+//   further tables (table()) that continue across restarts;
+// - checkpoints every checkpoint_every seconds of simulated time, keeping the
+//   last two (checkpoint.mpsc, checkpoint.prev.mpsc), written under a
+//   temporary name and renamed; restart from o.restart continues probes,
+//   tables and frames in the same folder, bit-identically;
+// - SIGINT / SIGTERM end the current step, write a checkpoint and a last
+//   frame, and exit with 128 + signal;
+// - a progress line on stderr at most once a second; the solver's warnings
+//   printed once;
+// - run.json: the case, the model's components, every parameter (by slot),
+//   particle counts by kind, steps, wall time, throughput, OpenMP, status.
+//
+// Exit codes (execute() and harness::main in mps/harness/cli.hpp):
+//   0 done; 1xx bad command-line flags (CLI11); 2 invalid parameters, geometry
+//   or checkpoint (refused before anything is written); 3 the run stopped on a
+//   simulation error (run.json records it); 4 an I/O or other error (disk
+//   full, a file that cannot be renamed); 128 + signal after SIGINT/SIGTERM.
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "mps/core/error.hpp"
+#include "mps/core/parameter.hpp"
+#include "mps/io/csv.hpp"
+#include "mps/io/json.hpp"
+#include "mps/io/progress.hpp"
+#include "mps/io/vtu.hpp"
+#include "mps/version.hpp"
+
+namespace mps::harness {
+
+namespace exit_code {
+inline constexpr int done = 0;
+inline constexpr int invalid = 2;
+inline constexpr int simulation_error = 3;
+inline constexpr int io_error = 4;
+inline constexpr int signal_base = 128;
+}  // namespace exit_code
+
+/// The run's own settings (the physics is in mps::Parameters).
+struct RunOptions {
+  std::filesystem::path out = "out";  ///< output folder (created if missing)
+  double end_time = 1.0;              ///< simulated time to reach [s]
+  double frame_every = 0;             ///< VTU frame interval [s] (0: no frames)
+  double probe_every = 0;             ///< probes.csv interval [s] (0: the case's default)
+  double checkpoint_every = 0;        ///< checkpoint interval [s] (0: none)
+  std::filesystem::path restart{};    ///< checkpoint to resume from (empty: fresh run)
+  int threads = 0;                    ///< OpenMP threads (0: all available)
+};
+
+/// Sets the OpenMP thread count (0: leave the default); returns the count in use.
+inline int set_threads(int threads) {
+#ifdef _OPENMP
+  if (threads > 0) omp_set_num_threads(threads);
+  return omp_get_max_threads();
+#else
+  if (threads > 1) std::cerr << "warning: built without OpenMP; " << threads << " threads requested, running on 1\n";
+  return 1;
+#endif
+}
+
+/// {"enabled", "version", "threads"} of the OpenMP runtime, for run.json.
+inline io::JsonObject openmp_record(int threads) {
+  io::JsonObject o;
+#ifdef _OPENMP
+  o.set("enabled", true).set("version", long(_OPENMP)).set("threads", threads);
+#else
+  o.set("enabled", false).set("threads", 1);
+#endif
+  return o;
+}
+
+/// Creates the output folder and proves it writable before any work starts.
+inline std::filesystem::path prepare_output(const std::filesystem::path& out) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out))
+    throw InvalidArgument("--out: cannot create output folder '" + out.string() + "': " + ec.message());
+  const fs::path probe = out / ".mps_write_test";
+  {
+    std::ofstream f(probe);
+    if (!f) throw InvalidArgument("--out: output folder '" + out.string() + "' is not writable");
+  }
+  fs::remove(probe, ec);
+  return out;
+}
+
+/// Refuses a case whose particles would not fit in the memory available now;
+/// `what` and `value` name the setting that decides the count (e.g. "--dx").
+inline void check_memory(double particles, const std::string& what, double value) {
+  // Measured resident memory: about 0.5 kB per particle at re = 3.1 l0
+  // (fields, neighbour list with skin, workspace); 1 kB leaves room for output.
+  constexpr double bytes_per_particle = 1024;
+  double available = 0;
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key, unit;
+  double kb = 0;
+  while (meminfo >> key >> kb >> unit)
+    if (key == "MemAvailable:") available = kb * 1024;
+  const double need = particles * bytes_per_particle;
+  if (available > 0 && need > available) {
+    std::ostringstream m;
+    m << what << " = " << value << " would need about " << particles << " particles (~" << need / 1073741824.0
+      << " GiB), more than the " << available / 1073741824.0 << " GiB of memory available; use a larger spacing";
+    throw InvalidArgument(m.str());
+  }
+}
+
+/// Every described parameter, grouped by slot (the component's name under "component").
+template <class Params>
+io::JsonObject parameters_record(const Params& p) {
+  io::JsonObject all;
+  p.for_each_part([&](std::string_view slot, std::string_view name, const auto& part) {
+    io::JsonObject o;
+    if (slot != "case") o.set("component", std::string(name));
+    for_each_field(part, [&](const Spec& s, const auto& v) {
+      using T = std::remove_cvref_t<decltype(v)>;
+      if constexpr (std::is_same_v<T, bool>)
+        o.set(std::string(s.key), v);
+      else
+        o.set(std::string(s.key), double(v));
+    });
+    if (slot == "case") {
+      constexpr int D = Params::D;
+      auto vec = [](const auto& v) {
+        std::vector<double> out;
+        for (int d = 0; d < D; ++d) out.push_back(double(v[d]));
+        return out;
+      };
+      o.set("effective_radius_m", double(p.effective_radius()))
+          .set("gravity_m_s2", vec(p.gravity))
+          .set("domain_lo_m", vec(p.domain_lo))
+          .set("domain_hi_m", vec(p.domain_hi))
+          .set("fluid_lo_m", vec(p.fluid_lo))
+          .set("fluid_hi_m", vec(p.fluid_hi));
+    }
+    all.set(std::string(slot), o);
+  });
+  return all;
+}
+
+namespace detail {
+inline volatile std::sig_atomic_t g_signal = 0;
+extern "C" inline void on_signal(int s) { g_signal = s; }
+}  // namespace detail
+
+template <class Sim>
+class Run {
+ public:
+  using Row = std::function<std::vector<double>(const Sim&)>;
+
+  /// Prepares the output folder, prints the solver's warnings and, when
+  /// o.restart is set, restores the solver from that checkpoint (before the
+  /// caller adds observers) and says so.
+  Run(std::string case_name, Sim& sim, RunOptions o) : name_(std::move(case_name)), sim_(sim), o_(std::move(o)) {
+    prepare_output(o_.out);
+    for (const auto& w : sim_.warnings()) std::cerr << w << '\n';
+    if (!o_.restart.empty()) {
+      sim_.restore(o_.restart);
+      std::fprintf(stderr, "%s: resumed from %s at t = %.6g s, step %ld\n", name_.c_str(), o_.restart.string().c_str(),
+                   double(sim_.time()), sim_.steps());
+      if (!(o_.end_time > double(sim_.time()))) {
+        std::ostringstream m;
+        m << "--end-time = " << o_.end_time << " s is not after the restart time " << sim_.time() << " s";
+        throw InvalidArgument(m.str());
+      }
+      resume_ = double(sim_.time());
+    }
+  }
+  Run(const Run&) = delete;
+  Run& operator=(const Run&) = delete;
+
+  /// probes.csv: `columns` (first "t_s", SI units in the names) and one row
+  /// per `interval` seconds (o.probe_every when that is set; 0: every step).
+  Run& probes(std::vector<std::string> columns, Row row, double interval) {
+    probes_ = &table("probes.csv", std::move(columns));
+    const double every = o_.probe_every > 0 ? o_.probe_every : interval;
+    sim_.every(every, [this, row = std::move(row)](const Sim& s) { probes_->row(row(s)); });
+    return *this;
+  }
+
+  /// A further CSV table in the output folder that continues across restarts
+  /// (rows up to the restart time are kept). Closed by execute().
+  io::CsvWriter& table(const std::string& file, std::vector<std::string> columns) {
+    tables_.push_back(std::make_unique<io::CsvWriter>(o_.out / file, std::move(columns), resume_));
+    return *tables_.back();
+  }
+
+  /// The case's own description, recorded in run.json as "case_parameters".
+  Run& record(io::JsonObject case_record) {
+    case_record_ = std::move(case_record);
+    return *this;
+  }
+
+  /// Simulated time the run resumed from (-1 for a fresh run) [s].
+  [[nodiscard]] double resume_time() const noexcept { return resume_; }
+  [[nodiscard]] const RunOptions& options() const noexcept { return o_; }
+
+  /// Runs to o.end_time with frames, checkpoints, signals and progress, then
+  /// writes run.json. Returns the exit code (see the header).
+  int execute() {
+    namespace fs = std::filesystem;
+    const int threads = set_threads(o_.threads);
+    const auto& P = sim_.particles();
+    io::JsonObject rec;
+    io::JsonObject comps;
+    for (const auto& [slot, name] : Sim::components()) comps.set(slot, name);
+    rec.set("case", name_)
+        .set("mps_version", version_string)
+        .set("case_parameters", case_record_)
+        .set("components", comps)
+        .set("parameters", parameters_record(sim_.parameters()))
+        .set("n0", double(sim_.reference().n0))
+        .set("lambda_m2", double(sim_.reference().lambda))
+        .set("particles", io::JsonObject()
+                              .set("fluid", P.count(Kind::Fluid))
+                              .set("wall", P.count(Kind::Wall))
+                              .set("dummy", P.count(Kind::Dummy))
+                              .set("total", P.size()))
+        .set("openmp", openmp_record(threads))
+        .set("warnings", sim_.warnings())
+        .set("restarted_from", o_.restart.string())
+        .set("restart_time_s", resume_);
+
+    if (o_.frame_every > 0) sim_.every(o_.frame_every, [this](const Sim& s) { frame(s); });
+    if (o_.checkpoint_every > 0) sim_.every(o_.checkpoint_every, [this](const Sim& s) { checkpoint(s); });
+    io::Progress progress(o_.end_time);
+    detail::g_signal = 0;
+    std::signal(SIGINT, detail::on_signal);
+    std::signal(SIGTERM, detail::on_signal);
+    sim_.every(0, [&](const Sim& s) {
+      if (detail::g_signal) throw Interrupted("interrupted by signal " + std::to_string(int(detail::g_signal)));
+      progress.update(double(s.time()), s.steps(), double(s.dt()), s.particles().size());
+    });
+
+    int rc = exit_code::done;
+    std::string status = "completed";
+    try {
+      sim_.run_until(o_.end_time);
+    } catch (const SimulationError& e) {
+      std::cerr << "error: simulation stopped: " << e.what() << '\n';
+      status = std::string("stopped: ") + e.what();
+      rc = exit_code::simulation_error;
+      frame(sim_);
+    } catch (const Interrupted& e) {
+      const int sig = int(detail::g_signal);
+      std::cerr << "mps: " << e.what() << " at t = " << sim_.time() << " s, step " << sim_.steps()
+                << "; writing checkpoint.mpsc and a last frame\n";
+      checkpoint(sim_);
+      frame(sim_);
+      status = std::string(e.what()) + "; resume with --restart " + (o_.out / "checkpoint.mpsc").string();
+      rc = exit_code::signal_base + sig;
+    }
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    progress.update(double(sim_.time()), sim_.steps(), double(sim_.dt()), sim_.particles().size(), true);
+    for (auto& t : tables_) t->close();
+    const std::size_t fluid_now = sim_.particles().count(Kind::Fluid);
+    rec.set("status", status)
+        .set("simulated_time_s", double(sim_.time()))
+        .set("steps", sim_.steps())
+        .set("last_dt_s", double(sim_.dt()))
+        .set("wall_time_s", sim_.wall_seconds())
+        .set("particle_steps_per_s", sim_.particle_steps_per_second())
+        .set("neighbour_list_builds", sim_.state().neighbors.builds())
+        .set("fluid_particles_conserved", fluid_now == sim_.initial_fluid_count())
+        .set("probe_rows", probes_ ? probes_->rows() : std::size_t{0})
+        .set("vtu_frames", frames_ ? frames_->frames() : std::size_t{0});
+    io::write_json(o_.out / "run.json", rec);
+    std::fprintf(stderr, "%s: %s after %ld steps, %.1f s wall, %.2f M particle-steps/s; output in %s\n", name_.c_str(),
+                 status.c_str(), sim_.steps(), sim_.wall_seconds(), sim_.particle_steps_per_second() * 1e-6,
+                 o_.out.string().c_str());
+    return rc;
+  }
+
+ private:
+  void frame(const Sim& s) {
+    if (!frames_) frames_ = std::make_unique<io::VtuSeries>(o_.out, "frames", resume_);
+    frames_->write(s.particles(), s.reference().n0, double(s.time()));
+  }
+
+  // Keeps the last two: the new one is written beside, then the names rotate.
+  void checkpoint(const Sim& s) {
+    namespace fs = std::filesystem;
+    s.save_checkpoint(o_.out / "checkpoint.next.mpsc");
+    if (fs::exists(o_.out / "checkpoint.mpsc")) fs::rename(o_.out / "checkpoint.mpsc", o_.out / "checkpoint.prev.mpsc");
+    fs::rename(o_.out / "checkpoint.next.mpsc", o_.out / "checkpoint.mpsc");
+  }
+
+  std::string name_;
+  Sim& sim_;
+  RunOptions o_;
+  double resume_ = -1;
+  io::JsonObject case_record_;
+  io::CsvWriter* probes_ = nullptr;
+  std::vector<std::unique_ptr<io::CsvWriter>> tables_;
+  std::unique_ptr<io::VtuSeries> frames_;
+};
+
+}  // namespace mps::harness

@@ -1,0 +1,250 @@
+#pragma once
+// The fractional step of MPS (Koshizuka & Oka 1996), with the two half-steps
+// of WC-MPS (Shakibaeinia & Jin 2010; Jafari Nodoushan et al. 2015, sec. 5):
+//
+//  prediction   u* = u + dt [ <lap (nu u)> + g ]                   (eq. 14-15)
+//               x* = x + dt u*                                     (eq. 16)
+//  pressure     the model's pressure scheme: P.n, P.p of the fluid at x*,
+//               then the boundary's particles
+//  correction   u' = -(dt/rho0) <grad p>  (minimum form, Koshizuka et al. 1998)
+//               u = u* + u',  x = x* + dt u'
+//  collision    particles closer than a fraction of l0 lose their approach
+//               velocity (Koshizuka et al. 1998), a guard against wall penetration
+//
+// Choices where the paper is silent: the spatially varying viscosity enters as
+// nu_i <lap u>_i with nu_i = nu + nu_t,i over the neighbours the boundary
+// admits for the viscosity, plus an artificial viscosity nu_art over those it
+// admits for it (fluid only, for WallAndDummy), the continuum limit of
+// Monaghan's artificial viscosity, nu_art = alpha c l0 / (2 (D + 2)) with c the
+// pressure scheme's signal speed (Monaghan 2005, Rep. Prog. Phys. 68:1703).
+// Without it the particle noise of WC-MPS grows without bound in still water
+// (measured: mean speed 0.09 m/s after 1 s in a 0.5 m tank at l0 = 0.02 m).
+//
+// Time step: dt = C l0 / max(c, |u|max), with c the pressure scheme's signal
+// speed (eq. 21 for c = c0), and dt <= viscous_number l0^2 / nu_max. A step
+// below min_dt_fraction x C l0 / c stops the run.
+//
+// Every pass is one operator sum per particle (mps/operators), over the
+// neighbours the boundary component admits; each pass reads only the fields it
+// needs and runs in parallel with a result independent of the thread count.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string_view>
+
+#include "mps/boundary/concept.hpp"
+#include "mps/core/error.hpp"
+#include "mps/core/parameter.hpp"
+#include "mps/integrators/concept.hpp"
+#include "mps/operators/gradient.hpp"
+#include "mps/operators/laplacian.hpp"
+
+namespace mps::integrators {
+
+struct FractionalStep {
+  static constexpr std::string_view name =
+      "fractional step: prediction, pressure, correction (Koshizuka & Oka 1996; Shakibaeinia & Jin 2010)";
+
+  struct parameters {
+    double courant = 0.2;               ///< C in dt = C l0 / c [-], in (0, 1]
+    double viscosity = 1e-6;            ///< molecular kinematic viscosity nu [m^2/s] (water at 20 C)
+    double artificial_viscosity = 0.1;  ///< alpha [-]; 0 switches it off
+    /// Collision guard (Koshizuka et al. 1998; Lee et al. 2011): a fluid particle
+    /// approaching another closer than collision_over_l0 l0 loses the approaching
+    /// part of the relative normal velocity, with restitution e. Rarely active in
+    /// the bulk; it keeps a fast particle from squeezing between the particles of
+    /// one wall layer in a violent impact. 0 switches it off.
+    double collision_over_l0 = 0.6;
+    double restitution = 0.2;       ///< e [-]
+    double viscous_number = 0.125;  ///< dt <= viscous_number l0^2 / nu_max
+    double min_dt_fraction = 1e-6;  ///< stop if dt < this x C l0 / c
+
+    template <class V>
+    void describe(V& v) {
+      v(Spec{.key = "courant", .flag = "courant", .label = "Courant number (C)", .note = "dt = C l0 / c0", .lo = 0,
+             .hi = 1, .lo_open = true},
+        courant);
+      v(Spec{.key = "viscosity_m2_s", .flag = "viscosity", .label = "molecular kinematic viscosity (nu)",
+             .unit = "m^2/s", .lo = 0},
+        viscosity);
+      v(Spec{.key = "artificial_viscosity_alpha", .flag = "alpha", .label = "artificial viscosity (alpha)",
+             .note = "nu_art = alpha c0 l0 / (2 (D + 2)), between fluid particles", .lo = 0, .hi = 1},
+        artificial_viscosity);
+      v(Spec{.key = "collision_over_l0", .flag = "collision", .label = "collision distance / l0",
+             .note = "0 switches the collision guard off", .lo = 0, .hi = 1, .hi_open = true},
+        collision_over_l0);
+      v(Spec{.key = "restitution", .flag = "restitution", .label = "restitution coefficient (e)", .lo = 0, .hi = 1},
+        restitution);
+      v(Spec{.key = "viscous_number", .flag = "viscous-number", .label = "viscous number",
+             .note = "dt <= viscous_number l0^2 / nu_max", .lo = 0, .hi = 0.5, .lo_open = true},
+        viscous_number);
+      v(Spec{.key = "min_dt_fraction", .flag = "min-dt-fraction", .label = "min dt fraction",
+             .note = "the run stops if dt falls below this x C l0 / c0", .lo = 0, .hi = 1, .lo_open = true,
+             .hi_open = true},
+        min_dt_fraction);
+    }
+
+    [[nodiscard]] std::vector<std::string> warnings() const {
+      std::vector<std::string> w;
+      if (courant > 0.5) {
+        std::ostringstream m;
+        m << "warning: Courant number C = " << courant << " is above 0.5, the largest value the paper found stable";
+        w.push_back(m.str());
+      }
+      return w;
+    }
+  };
+
+  FractionalStep() : FractionalStep(parameters{}) {}
+  explicit FractionalStep(const parameters& p) : prm(p) { validate_fields(p, name); }
+
+  /// nu_art = alpha c l0 / (2 (D + 2)) [m^2/s] for the signal speed c.
+  template <int D, std::floating_point S>
+  [[nodiscard]] S artificial_kinematic_viscosity(S c, S l0) const {
+    return S(prm.artificial_viscosity) * c * l0 / S(2 * (D + 2));
+  }
+
+  /// The time step for the current state; throws SimulationError when it has
+  /// collapsed, naming the fastest particle.
+  template <class St>
+  [[nodiscard]] typename St::S time_step(const St& s) const {
+    using S = typename St::S;
+    const auto& P = s.particles;
+    S umax2 = 0, numax = 0;
+    std::size_t fastest = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.kind[i] != Kind::Fluid) continue;
+      const S v2 = P.u.col(static_cast<Eigen::Index>(i)).squaredNorm();
+      if (v2 > umax2) {
+        umax2 = v2;
+        fastest = i;
+      }
+      numax = std::max(numax, s.nu_t[static_cast<Eigen::Index>(i)]);
+    }
+    const S C = S(prm.courant), l0 = s.params.spacing;
+    const S c = s.pressure.signal_speed(s);
+    const S reference = c > 0 ? C * l0 / c : C * l0 / std::max(std::sqrt(umax2), S(s.params.expected_max_speed));
+    S dt = c > 0 ? reference : std::numeric_limits<S>::infinity();
+    if (umax2 > 0) dt = std::min(dt, C * l0 / std::sqrt(umax2));
+    const S nu = S(prm.viscosity) + artificial_kinematic_viscosity<St::D>(c, l0) + numax;
+    if (nu > 0) dt = std::min(dt, S(prm.viscous_number) * l0 * l0 / nu);
+    if (!(dt >= S(prm.min_dt_fraction) * reference) || !std::isfinite(dt)) {
+      std::ostringstream m;
+      m << "time step collapsed: dt = " << dt << " s is below " << prm.min_dt_fraction << " x the reference step "
+        << reference << " s at " << s.where(fastest) << ", |u| = " << std::sqrt(umax2) << " m/s";
+      throw SimulationError(m.str());
+    }
+    return dt;
+  }
+
+  template <class St>
+  void step(St& s) const {
+    constexpr int D = St::D;
+    using S = typename St::S;
+    using B = typename St::boundary_type;
+    using boundary::Use;
+    auto& P = s.particles;
+    auto& T = s.pass_seconds;
+    auto clock = std::chrono::steady_clock::now();
+    const S dt = time_step(s);
+    s.dt = dt;
+    const S n0 = s.reference.n0;
+    const S l0 = s.params.spacing;
+    const auto& kind = P.kind;
+    const auto fluid = boundary::fluid(kind);
+
+    s.boundary.prescribe_motion(s);
+
+    // --- prediction: viscosity and gravity --------------------------------
+    St::lap(T.prediction, clock);
+    refresh_neighbors(s);
+    St::lap(T.neighbors, clock);
+    const auto c = s.context();
+    if constexpr (St::turbulence_type::enabled)
+      s.turbulence.eddy_viscosity(c, P.u, l0, fluid, boundary::participants<B, Use::velocity_gradient>(kind), s.nu_t);
+    St::lap(T.turbulence, clock);
+    const S lap_scale = operators::laplacian_scale<D>(n0, s.reference.lambda);
+    const Vec<D, S> g = s.params.gravity;
+    const S nu0 = S(prm.viscosity);
+    const S nu_art = artificial_kinematic_viscosity<D>(S(s.pressure.signal_speed(s)), l0);
+    const auto viscous = boundary::participants<B, Use::viscosity>(kind);
+    const auto artificial = boundary::participants<B, Use::artificial_viscosity>(kind);
+    operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
+      operators::LaplacianSum<VecField<D, S>> lap(P.u, i), lap_art(P.u, i);
+      c.for_each_pair(i, viscous, [&](const auto& p) {
+        lap(p);
+        if (artificial(p.j)) lap_art(p);
+      });
+      const auto k = static_cast<Eigen::Index>(i);
+      s.work.col(k) = dt * (lap_scale * ((nu0 + s.nu_t[k]) * lap.sum + nu_art * lap_art.sum) + g);
+    });
+    operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      P.u.col(k) += s.work.col(k);
+      P.x.col(k) += dt * P.u.col(k);
+    });
+    s.boundary.advance(s, dt);
+
+    // --- pressure at the predicted positions ------------------------------
+    St::lap(T.prediction, clock);
+    refresh_neighbors(s);
+    St::lap(T.neighbors, clock);
+    s.pressure.update(s, dt);
+    s.boundary.update_pressure(s);
+    St::lap(T.pressure, clock);
+
+    // --- correction by the pressure gradient (minimum form) ---------------
+    // (-dt/rho0) times the gradient's d/n0, folded into one factor.
+    const S grad_scale = -dt / s.eos.density() * S(D) / n0;
+    const auto pressured = boundary::participants<B, Use::pressure_gradient>(kind);
+    operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
+      operators::GradientSum<D, S> grad{P.p, operators::neighbourhood_min(c, i, P.p, pressured)};
+      c.for_each_pair(i, pressured, grad);
+      s.work.col(static_cast<Eigen::Index>(i)) = grad_scale * grad.sum;
+    });
+    apply_correction(s, dt);
+    St::lap(T.correction, clock);
+
+    // --- collision guard (Koshizuka et al. 1998) ---------------------------
+    const S col = S(prm.collision_over_l0) * l0;
+    if (col > 0) {
+      const S e = S(prm.restitution);
+      const auto colliding = boundary::participants<B, Use::collision>(kind);
+      operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
+        const auto k = static_cast<Eigen::Index>(i);
+        const Vec<D, S> ui = P.u.col(k);
+        Vec<D, S> du = Vec<D, S>::Zero();
+        c.for_each_within(i, col, colliding, [&](Index j, const Vec<D, S>& r, S r2) {
+          if (r2 == S(0)) return;
+          const S approach = (P.u.col(j) - ui).dot(r) / r2;  // < 0 when closing in
+          if (approach >= 0) return;
+          du += (S(B::collision_share(kind[j])) * (S(1) + e) * approach) * r;
+        });
+        s.work.col(k) = du;
+      });
+      apply_correction(s, dt);
+    }
+    St::lap(T.collision, clock);
+    s.time += dt;
+    ++s.step;
+  }
+
+  parameters prm;
+
+ private:
+  // u += work, x += dt work for the fluid.
+  template <class St>
+  static void apply_correction(St& s, typename St::S dt) {
+    auto& P = s.particles;
+    operators::for_each_target(P.size(), boundary::fluid(P.kind), [&](std::size_t i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      P.u.col(k) += s.work.col(k);
+      P.x.col(k) += dt * s.work.col(k);
+    });
+  }
+};
+
+}  // namespace mps::integrators

@@ -1,0 +1,25 @@
+#pragma once
+// The contract of an MPS weight function (Koshizuka & Oka 1996).
+
+#include <concepts>
+#include <string_view>
+
+namespace mps::kernels {
+
+/// A radial MPS weight function, a small value type:
+///  - `scalar`     the floating-point type,
+///  - `name`       what run.json calls it (with the paper),
+///  - `radius()`   the effective radius re [m]; w(r) = 0 for r >= re,
+///  - `w(r)`       the weight at distance r [m], w >= 0, non-increasing in r,
+///  - constructible from re [m].
+template <class K>
+concept Kernel = requires(const K& k, typename K::scalar r) {
+  typename K::scalar;
+  requires std::floating_point<typename K::scalar>;
+  { K::name } -> std::convertible_to<std::string_view>;
+  { k.radius() } -> std::same_as<typename K::scalar>;
+  { k(r) } -> std::same_as<typename K::scalar>;
+  requires std::constructible_from<K, typename K::scalar>;
+};
+
+}  // namespace mps::kernels

@@ -1,0 +1,95 @@
+#pragma once
+// A Verlet list with a skin over a fixed-radius search (Verlet 1967): the list
+// holds every pair closer than re + skin, so it stays complete for re until
+// some particle has moved more than half the skin since it was built. Every
+// `reorder_every` builds the particles are first sorted by cell, so that
+// neighbours lie close in memory (one permutation applied to every field).
+
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <string_view>
+
+#include "mps/core/parameter.hpp"
+#include "mps/neighbors/cell_list.hpp"
+#include "mps/neighbors/concept.hpp"
+
+namespace mps::neighbors {
+
+template <class Search, int D, std::floating_point S>
+  requires NeighborSearch<Search, D, S>
+class Verlet {
+ public:
+  static constexpr std::string_view name = "Verlet list with skin over a cell list";
+
+  struct parameters {
+    S skin_over_l0 = S(0.4);  ///< skin / l0 (0: rebuild at every use)
+    int reorder_every = 200;  ///< sort particles by cell every this many builds (0: never)
+    template <class V>
+    void describe(V& v) {
+      v(Spec{.key = "skin_over_l0", .flag = "skin", .label = "neighbour-list skin / l0", .lo = 0, .hi = 2}, skin_over_l0);
+      v(Spec{.key = "reorder_every", .flag = "reorder-every", .label = "reorder by cell every this many list builds",
+             .note = "0: never", .lo = 0, .hi = 1e9},
+        reorder_every);
+    }
+  };
+
+  Verlet(const parameters& p, const Vec<D, S>& lo, const Vec<D, S>& hi, S re, S l0)
+      : prm_(p), l0_(l0), radius_(re + p.skin_over_l0 * l0), search_(lo, hi, radius_) {
+    validate_fields(p, name);
+  }
+
+  [[nodiscard]] const NeighborList& list() const noexcept { return list_; }
+  [[nodiscard]] S radius() const noexcept { return radius_; }
+  [[nodiscard]] long builds() const noexcept { return builds_; }
+  [[nodiscard]] long reorders() const noexcept { return reorders_; }
+  [[nodiscard]] const VecField<D, S>& positions_at_build() const noexcept { return x_at_build_; }
+
+  /// Whether some particle moved more than half the skin since the last build.
+  [[nodiscard]] bool stale(const VecField<D, S>& x) const {
+    if (static_cast<std::size_t>(x.cols()) != list_.size() || prm_.skin_over_l0 <= 0) return true;
+    const auto n = static_cast<std::ptrdiff_t>(x.cols());
+    const S limit2 = std::pow(S(0.5) * prm_.skin_over_l0 * l0_, 2);
+    S worst = 0;
+#pragma omp parallel for reduction(max : worst)
+    for (std::ptrdiff_t i = 0; i < n; ++i) worst = std::max(worst, (x.col(i) - x_at_build_.col(i)).squaredNorm());
+    return worst > limit2;
+  }
+
+  /// Builds the list at x, reordering the particles first when due.
+  template <class Permute>
+  void rebuild(const VecField<D, S>& x, Permute&& permute) {
+    search_.build(x);
+    if (prm_.reorder_every > 0 && builds_ % prm_.reorder_every == 0) {
+      permute(search_.cell_order());  // x now holds the reordered positions
+      search_.build(x);
+      ++reorders_;
+    }
+    search_.neighbor_list(x, radius_, list_);
+    x_at_build_ = x;
+    ++builds_;
+  }
+
+  /// After a checkpoint: the list exactly as it was built at x_at_build.
+  void restore(const VecField<D, S>& x_at_build, long builds, long reorders) {
+    x_at_build_ = x_at_build;
+    builds_ = builds;
+    reorders_ = reorders;
+    search_.build(x_at_build_);
+    search_.neighbor_list(x_at_build_, radius_, list_);
+  }
+
+ private:
+  parameters prm_;
+  S l0_, radius_;
+  Search search_;
+  NeighborList list_;
+  VecField<D, S> x_at_build_;
+  long builds_ = 0, reorders_ = 0;
+};
+
+/// The default: a Verlet list over the cell list.
+template <int D, std::floating_point S = double>
+using VerletCellList = Verlet<CellList<D, S>, D, S>;
+
+}  // namespace mps::neighbors

@@ -1,0 +1,157 @@
+#pragma once
+// Everything a time step reads and writes: the particles, the composed
+// components (small values), the reference quantities, the moving walls and
+// the per-particle workspace. Owned by the Solver; components get it by
+// reference. The rules live with the components: the time step with the
+// integrator, the neighbour-skin policy with the neighbour provider, the
+// particle checks in check_particles() below.
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mps/boundary/moving_wall.hpp"
+#include "mps/core/error.hpp"
+#include "mps/core/particles.hpp"
+#include "mps/kernels/reference.hpp"
+#include "mps/operators/context.hpp"
+#include "mps/parameters.hpp"
+
+namespace mps {
+
+template <class Model>
+struct State {
+  static constexpr int D = Model::dimension;
+  using S = typename Model::scalar;
+  using model_type = Model;
+  using kernel_type = typename Model::kernel;
+  using eos_type = typename Model::eos;
+  using boundary_type = typename Model::boundary;
+  using free_surface_type = typename Model::free_surface;
+  using turbulence_type = typename Model::turbulence;
+  using pressure_type = typename Model::pressure;
+  using neighbors_type = typename Model::neighbors;
+  using context_type = operators::Context<D, S, kernel_type>;
+
+  State(Particles<D, S> p, const Parameters<Model>& prm, std::vector<mps::boundary::MovingWall<D, S>> walls)
+      : particles(std::move(p)),
+        params(prm),
+        kernel(prm.effective_radius()),
+        eos(prm.eos),
+        boundary(prm.boundary),
+        free_surface(prm.free_surface),
+        turbulence(prm.turbulence),
+        pressure(prm.pressure),
+        reference(kernels::lattice_reference<D>(kernel, prm.spacing)),
+        neighbors(prm.neighbors, prm.domain_lo, prm.domain_hi, prm.effective_radius(), prm.spacing),
+        moving_walls(std::move(walls)) {
+    const auto n = static_cast<Eigen::Index>(particles.size());
+    nu_t = ScalarField<S>::Zero(n);
+    work = VecField<D, S>::Zero(D, n);
+  }
+
+  Particles<D, S> particles;
+  Parameters<Model> params;
+  kernel_type kernel;
+  eos_type eos;
+  boundary_type boundary;
+  free_surface_type free_surface;
+  turbulence_type turbulence;
+  pressure_type pressure;
+  kernels::Reference<S> reference;
+  neighbors_type neighbors;
+  std::vector<mps::boundary::MovingWall<D, S>> moving_walls;
+
+  ScalarField<S> nu_t;  ///< eddy viscosity [m^2/s]
+  VecField<D, S> work;  ///< per-particle vector workspace (accelerations, corrections)
+
+  S time = 0;  ///< [s]
+  long step = 0;
+  S dt = 0;  ///< last time step [s]
+
+  /// Wall-clock seconds spent in each pass of the step, summed over the run.
+  struct PassSeconds {
+    double neighbors = 0, turbulence = 0, prediction = 0, pressure = 0, correction = 0, collision = 0, checks = 0;
+  } pass_seconds;
+
+  /// Adds the time since `since` to `slot` and restarts the clock.
+  static void lap(double& slot, std::chrono::steady_clock::time_point& since) {
+    const auto now = std::chrono::steady_clock::now();
+    slot += std::chrono::duration<double>(now - since).count();
+    since = now;
+  }
+
+  /// What the operators work on: positions, the neighbour list, the kernel, n0 and lambda.
+  [[nodiscard]] context_type context() const {
+    return {particles.x, neighbors.list(), kernel, reference.n0, reference.lambda};
+  }
+
+  /// Applies one permutation (new i = old order[i]) to the particles and to
+  /// every per-particle field that outlives a step (nu_t).
+  void permute(const std::vector<Index>& order) {
+    particles.permute(order);
+    nu_scratch_.resize(nu_t.size());
+    for (std::size_t i = 0; i < order.size(); ++i) nu_scratch_[static_cast<Eigen::Index>(i)] = nu_t[order[i]];
+    nu_t.swap(nu_scratch_);
+  }
+
+  /// "step N, t = T s, particle id I (kind)" for messages.
+  [[nodiscard]] std::string where(std::size_t i) const {
+    std::ostringstream m;
+    m << "step " << step << ", t = " << time << " s, particle id " << particles.id[i] << " ("
+      << to_string(particles.kind[i]) << ")";
+    return m.str();
+  }
+
+ private:
+  ScalarField<S> nu_scratch_;
+};
+
+/// Throws SimulationError naming the first particle outside the domain box,
+/// fluid outside the fluid region (inside or behind a wall layer), or with a
+/// non-finite position, velocity or pressure.
+template <class Model>
+void check_particles(const State<Model>& s) {
+  constexpr int D = Model::dimension;
+  const auto& P = s.particles;
+  const auto& prm = s.params;
+  const auto n = static_cast<std::ptrdiff_t>(P.size());
+  std::ptrdiff_t bad = n;
+#pragma omp parallel for reduction(min : bad)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const auto xi = P.x.col(i);
+    bool ok = xi.allFinite() && P.u.col(i).allFinite() && std::isfinite(P.p[i]);
+    for (int d = 0; d < D && ok; ++d) ok = xi[d] >= prm.domain_lo[d] && xi[d] <= prm.domain_hi[d];
+    if (P.kind[static_cast<std::size_t>(i)] == Kind::Fluid)
+      for (int d = 0; d < D && ok; ++d) ok = xi[d] >= prm.fluid_lo[d] && xi[d] <= prm.fluid_hi[d];
+    if (!ok) bad = std::min(bad, i);
+  }
+  if (bad == n) return;
+  const auto i = static_cast<std::size_t>(bad);
+  const auto xi = P.x.col(bad);
+  std::ostringstream m;
+  if (!xi.allFinite() || !P.u.col(bad).allFinite() || !std::isfinite(P.p[bad]))
+    m << "non-finite value at " << s.where(i) << ": x = (" << xi.transpose() << ") m, u = (" << P.u.col(bad).transpose()
+      << ") m/s, p = " << P.p[bad] << " Pa";
+  else if ((xi.array() >= prm.domain_lo.array()).all() && (xi.array() <= prm.domain_hi.array()).all())
+    m << "fluid particle inside or behind a wall layer at " << s.where(i) << ": x = (" << xi.transpose()
+      << ") m, the fluid region is [(" << prm.fluid_lo.transpose() << "), (" << prm.fluid_hi.transpose() << ")] m";
+  else
+    m << "particle left the domain at " << s.where(i) << ": x = (" << xi.transpose() << ") m, domain [("
+      << prm.domain_lo.transpose() << "), (" << prm.domain_hi.transpose() << ")] m";
+  throw SimulationError(m.str());
+}
+
+/// Rebuilds the neighbour list when the provider finds it stale, after
+/// checking the particles (a particle outside the domain is reported as a
+/// simulation error, not as an error of the search).
+template <class Model>
+void refresh_neighbors(State<Model>& s) {
+  if (!s.neighbors.stale(s.particles.x)) return;
+  check_particles(s);
+  s.neighbors.rebuild(s.particles.x, [&](const std::vector<Index>& order) { s.permute(order); });
+}
+
+}  // namespace mps
