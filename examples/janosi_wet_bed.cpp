@@ -1,6 +1,6 @@
 // Janosi et al. (2004) dam break onto a wet bed: reservoir 0.38 m long holding
 // h0 = 0.15 m, still water 0.038 m deep (or 0.018 m) over a 2.55 m reach, and a
-// gate lifted at 1.5 m/s (SPEC sec. 6.3). Compared with Stoker's solution in
+// gate lifted at 1.5 m/s (Jafari Nodoushan et al. 2015, sec. 7-1). Compared with Stoker's solution in
 // the validation report (bore speed, plateau depth).
 //
 //   janosi_wet_bed --out out/janosi --downstream-depth 0.038

@@ -1,5 +1,5 @@
 // LaRocque et al. (2013) dam break on a dry bed: reservoir 3.37 m long, 3.94 m
-// downstream reach (SPEC Table 1), h0 = 0.25 m or 0.35 m, l0 = 0.01 m.
+// downstream reach (Jafari Nodoushan et al. 2015, Table 1), h0 = 0.25 m or 0.35 m, l0 = 0.01 m.
 // Free-surface profiles at t = 0.5, 1, 2 s and vertical profiles of the
 // horizontal velocity 0.9 m upstream of the gate (h0 = 0.25 m) or 0.3 m
 // upstream (h0 = 0.35 m, t = 0.25 s); compared with Ritter's solution.

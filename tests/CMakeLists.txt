@@ -12,26 +12,48 @@ target_link_libraries(mps_tests PRIVATE mps::mps Catch2::Catch2)
 mps_project_target(mps_tests)
 catch_discover_tests(mps_tests PROPERTIES LABELS unit)
 
+# Concepts state the whole contract: a component missing one member fails to
+# compile with the concept's static_assert message (built on demand by CTest;
+# the control builds and must succeed).
+set(_cf_messages
+  kernel_without_radius "Model::kernel must satisfy mps::kernels::Kernel"
+  boundary_without_pressure "Model::boundary must satisfy mps::boundary::BoundaryHandler"
+  pressure_without_signal_speed "Model::pressure must satisfy mps::pressure::PressureScheme"
+  complete_model "")
+while(_cf_messages)
+  list(POP_FRONT _cf_messages _cf_name _cf_message)
+  add_executable(compile_fail_${_cf_name} EXCLUDE_FROM_ALL compile_fail/${_cf_name}.cpp)
+  target_link_libraries(compile_fail_${_cf_name} PRIVATE mps::mps)
+  add_test(NAME compile_fail_${_cf_name}
+    COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target compile_fail_${_cf_name})
+  if(_cf_message)
+    set_tests_properties(compile_fail_${_cf_name} PROPERTIES PASS_REGULAR_EXPRESSION "${_cf_message}")
+  endif()
+  set_tests_properties(compile_fail_${_cf_name} PROPERTIES LABELS concepts RESOURCE_LOCK build_tree)
+endwhile()
+
+if(EXISTS /usr/bin/python3 AND NOT DEFINED Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
 # A downstream project, built twice: against the installed tree with
-# find_package(mps) and through add_subdirectory.
+# find_package(mps) (also building and running its own kernel, EOS and
+# boundary, and every C++ snippet of README.md) and through add_subdirectory.
 set(_ds ${CMAKE_CURRENT_BINARY_DIR}/downstream)
 add_test(NAME downstream_find_package
   COMMAND ${CMAKE_COMMAND} -DMODE=find_package -DMPS_SOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DMPS_BINARY_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${_ds}/find_package
-          -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
+          -DCXX=${CMAKE_CXX_COMPILER} -DPYTHON=${Python3_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
 add_test(NAME downstream_add_subdirectory
   COMMAND ${CMAKE_COMMAND} -DMODE=add_subdirectory -DMPS_SOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DMPS_BINARY_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${_ds}/add_subdirectory
-          -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
+          -DCXX=${CMAKE_CXX_COMPILER} -DPYTHON=${Python3_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
 set_tests_properties(downstream_find_package downstream_add_subdirectory PROPERTIES LABELS package)
 
 # Tests that run the examples and read their output with Debian's Python
 # (meshio, numpy): a real VTK reader, the CLI's bad-input messages, and the
 # Martin & Moyce case.
-if(EXISTS /usr/bin/python3 AND NOT DEFINED Python3_EXECUTABLE)
-  set(Python3_EXECUTABLE /usr/bin/python3)
-endif()
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(_val ${CMAKE_CURRENT_SOURCE_DIR}/validation)
 set(_out ${CMAKE_CURRENT_BINARY_DIR}/runs)
 
@@ -55,6 +77,11 @@ foreach(example hydrostatic martin_moyce dam_break zhou)
   set_tests_properties(${example}_bad_input PROPERTIES LABELS cli)
 endforeach()
 
+# The plain-API example (Solver, every, run_until, a swapped kernel) runs and
+# moves the front.
+add_test(NAME plain_api_runs COMMAND plain_api 0.05)
+set_tests_properties(plain_api_runs PROPERTIES LABELS case PASS_REGULAR_EXPRESSION "0\\.0500,0\\.0[6-9]")
+
 # Quick versions of every case: coarse, short, one physical check each.
 mps_run_and_check(martin_moyce_quick case mm_quick
   RUN martin_moyce --n2 2 --dx 0.005715 --end-time 0.1
@@ -73,7 +100,7 @@ mps_run_and_check(dam_break_quick case dam_break_quick
   CHECK ${_val}/check_case.py columns ${_out}/dam_break_quick t_s front_m gauge1_m gauge2_m pressure1_Pa)
 
 # Validation (label `validation`, not in the default run): a/20 against the
-# tables; the bound 0.12 is the issue's acceptance limit.
+# tables; the bound 0.12 is the project's acceptance limit for Z at a/20.
 mps_run_and_check(martin_moyce_n2_2_a20 validation mm_n2_2_a20
   RUN martin_moyce --n2 2 --dx 0.0028575 --end-time 0.3
   CHECK ${_val}/check_martin_moyce.py validate ${_out}/mm_n2_2_a20 2 0.12)

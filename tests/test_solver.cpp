@@ -50,7 +50,7 @@ double mean_fluid_speed(const mps::Particles<2>& P) {
 
 TEST_CASE("hydrostatic tank comes to rest with the hydrostatic bed pressure", "[solver][physics]") {
   // 1 m x 0.5 m of water at l0 = 0.02 m (coarse; the example's finer runs are in
-  // the closing note). Acceptance (issue): after 1 s the mean fluid speed is
+  // the validation report). Acceptance: after 1 s the mean fluid speed is
   // below 1 % of sqrt(g H); no fluid particle outside the tank; the bed-row
   // pressure within 5 % of rho g H. The bed pressure carries the column's slow
   // breathing oscillation (period ~0.3 s, +-10 %), so it is averaged over

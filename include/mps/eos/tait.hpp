@@ -1,8 +1,8 @@
 #pragma once
-// Tait equation of state in number-density form, SPEC eq. (20)
+// Tait equation of state in number-density form (Jafari Nodoushan et al. 2015, eq. 20)
 // (Monaghan 1994 after Batchelor 1967, as used for WC-MPS by Shakibaeinia & Jin 2010):
 //   p = (rho0 c0^2 / gamma) [ (n/n0)^gamma - 1 ]
-// with n/n0 = rho/rho0 (SPEC eq. 6). gamma is a compile-time integer (7 for
+// with n/n0 = rho/rho0 (Jafari Nodoushan et al. 2015, eq. 6). gamma is a compile-time integer (7 for
 // water) so the power is a few multiplications in the hot loop.
 
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// Cubic MPS weight function of Shakibaeinia & Jin (2010), SPEC eq. (11):
+// Cubic MPS weight function of Shakibaeinia & Jin (2010); Jafari Nodoushan et al. 2015, eq. (11):
 //   W(r) = (1 - r/re)^3  for 0 <= r < re,   0 otherwise.
 // Non-singular (W(0) = 1), which keeps close particle pairs bounded.
 

@@ -1,14 +1,14 @@
 #pragma once
 // Reference quantities of a kernel for a particle lattice of spacing l0:
-//  - n0, the number density of a fully supported particle (SPEC eq. 3), and
-//  - lambda, the Laplacian correction (SPEC eq. 10).
+//  - n0, the number density of a fully supported particle (Koshizuka & Oka 1996; Jafari Nodoushan et al. 2015, eq. 3), and
+//  - lambda, the Laplacian correction (Jafari Nodoushan et al. 2015, eq. 10).
 // Two ways, both from Koshizuka & Oka (1996):
 //  - lattice_reference: discrete sums over the regular lattice (square in 2D,
 //    cubic in 3D). This is what the solver uses: with it the gradient of a
 //    linear field and the Laplacian of a quadratic field are exact on the lattice.
 //  - integral_reference: the continuous forms, n0 = (1/l0^D) * int W dv
-//    (SPEC eq. 4 with N = 1/l0^D) and lambda = int W R^2 dv / int W dv
-//    (SPEC eq. 10), for comparison.
+//    (Jafari Nodoushan et al. 2015, eq. 4 with N = 1/l0^D) and lambda = int W R^2 dv / int W dv
+//    (eq. 10), for comparison.
 
 #include <cmath>
 #include <numbers>
@@ -75,7 +75,7 @@ S radial_integral(S re, F f) {
 
 }  // namespace detail
 
-/// Continuous n0 and lambda (SPEC eq. 4 and 10) for a lattice of spacing l0.
+/// Continuous n0 and lambda (Jafari Nodoushan et al. 2015, eq. 4 and 10) for a lattice of spacing l0.
 template <int D, kernels::Kernel K>
   requires Dimension<D>
 [[nodiscard]] Reference<typename K::scalar> integral_reference(const K& w, typename K::scalar l0) {
