@@ -120,3 +120,10 @@ set_tests_properties(validation_report_bounds PROPERTIES FIXTURES_REQUIRED val_r
 add_test(NAME robustness_restart_determinism_signals
   COMMAND ${Python3_EXECUTABLE} ${_val}/check_robustness.py $<TARGET_FILE:hydrostatic> ${_out}/robustness)
 set_tests_properties(robustness_restart_determinism_signals PROPERTIES LABELS robustness RUN_SERIAL TRUE)
+
+# Hard kills (SIGKILL at seeded random instants, one inside a checkpoint write),
+# a run with no checkpoint, a damaged checkpoint, two runs into one folder and
+# a file-size limit as a full disk: the restarted run is bit-identical.
+add_test(NAME crash_safety_kill_restart_lock_full_disk
+  COMMAND ${Python3_EXECUTABLE} ${_val}/check_crash_safety.py $<TARGET_FILE:hydrostatic> ${_out}/crash_safety)
+set_tests_properties(crash_safety_kill_restart_lock_full_disk PROPERTIES LABELS robustness RUN_SERIAL TRUE)

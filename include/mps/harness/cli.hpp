@@ -66,8 +66,9 @@ inline void add_run_flags(CLI::App& cli, RunOptions& o) {
                  "interval between checkpoints [s] (0: none); checkpoint.mpsc and checkpoint.prev.mpsc in --out")
       ->check(non_negative("s"))
       ->capture_default_str();
-  cli.add_option("--restart", o.restart, "resume from this checkpoint file (same case flags as the original run)")
-      ->check(CLI::ExistingFile);
+  cli.add_option("--restart", o.restart,
+                 "resume from this checkpoint file (same case flags as the original run); if it is missing or "
+                 "damaged, the folder's checkpoint.next.mpsc or checkpoint.prev.mpsc is used, with a message");
   cli.add_option("--threads", o.threads, "OpenMP threads (0: all available)")
       ->check(in_range(Spec{.lo = 0}, true))
       ->capture_default_str();

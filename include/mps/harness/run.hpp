@@ -17,6 +17,15 @@
 //   tables and frames in the same folder, bit-identically;
 // - SIGINT / SIGTERM end the current step, write a checkpoint and a last
 //   frame, and exit with 128 + signal;
+// - a hard kill (SIGKILL, OOM, power cut) loses nothing that a restart cannot
+//   rebuild: tables are appended row by row and cut back to the checkpoint's
+//   time on restart, frames and checkpoints are written under temporary names
+//   and renamed, the checkpoint rotation keeps checkpoint.mpsc present at every
+//   instant, and a restart whose checkpoint is missing or damaged falls back
+//   to checkpoint.next.mpsc or checkpoint.prev.mpsc, saying so. A restart
+//   reports what it kept, dropped and removed (stderr and run.json);
+// - one run per output folder (OutputLock): a second is refused, naming the
+//   first's process id;
 // - a progress line on stderr at most once a second; the solver's warnings
 //   printed once;
 // - run.json: the case, the model's components, every parameter (by slot),
@@ -49,6 +58,8 @@
 #include "mps/io/csv.hpp"
 #include "mps/io/json.hpp"
 #include "mps/io/progress.hpp"
+#include "mps/harness/output_lock.hpp"
+#include "mps/io/checkpoint.hpp"
 #include "mps/io/vtu.hpp"
 #include "mps/version.hpp"
 
@@ -176,15 +187,16 @@ class Run {
   using Row = std::function<std::vector<double>(const Sim&)>;
 
   /// Prepares the output folder, prints the solver's warnings and, when
-  /// o.restart is set, restores the solver from that checkpoint (before the
-  /// caller adds observers) and says so.
+  /// o.restart is set, restores the solver from that checkpoint (falling back
+  /// to the folder's next or previous checkpoint if it is missing or damaged),
+  /// before the caller adds observers. Then takes the folder's lock and
+  /// removes partial files a killed run left.
   Run(std::string case_name, Sim& sim, RunOptions o) : name_(std::move(case_name)), sim_(sim), o_(std::move(o)) {
+    namespace fs = std::filesystem;
     prepare_output(o_.out);
     for (const auto& w : sim_.warnings()) std::cerr << w << '\n';
     if (!o_.restart.empty()) {
-      sim_.restore(o_.restart);
-      std::fprintf(stderr, "%s: resumed from %s at t = %.6g s, step %ld\n", name_.c_str(), o_.restart.string().c_str(),
-                   double(sim_.time()), sim_.steps());
+      restore();
       if (!(o_.end_time > double(sim_.time()))) {
         std::ostringstream m;
         m << "--end-time = " << o_.end_time << " s is not after the restart time " << sim_.time() << " s";
@@ -192,6 +204,13 @@ class Run {
       }
       resume_ = double(sim_.time());
     }
+    lock_ = std::make_unique<OutputLock>(o_.out);
+    if (resume_ >= 0)
+      for (const auto& e : fs::directory_iterator(o_.out))
+        if (e.is_regular_file() && e.path().extension() == ".part") {
+          removed_.push_back(e.path().filename().string());
+          fs::remove(e.path());
+        }
   }
   Run(const Run&) = delete;
   Run& operator=(const Run&) = delete;
@@ -245,8 +264,15 @@ class Run {
                               .set("total", P.size()))
         .set("openmp", openmp_record(threads))
         .set("warnings", sim_.warnings())
-        .set("restarted_from", o_.restart.string())
+        .set("restarted_from", restored_from_.string())
         .set("restart_time_s", resume_);
+
+    if (resume_ >= 0) {
+      if (fs::exists(o_.out / "frames.pvd")) frames_ = std::make_unique<io::VtuSeries>(o_.out, "frames", resume_);
+      rec.set("restart", restart_report());
+    }
+    rec.set("status", "running");
+    io::write_json(o_.out / "run.json", rec);  // a killed run leaves status "running"
 
     if (o_.frame_every > 0) sim_.every(o_.frame_every, [this](const Sim& s) { frame(s); });
     if (o_.checkpoint_every > 0) sim_.every(o_.checkpoint_every, [this](const Sim& s) { checkpoint(s); });
@@ -276,6 +302,13 @@ class Run {
       frame(sim_);
       status = std::string(e.what()) + "; resume with --restart " + (o_.out / "checkpoint.mpsc").string();
       rc = exit_code::signal_base + sig;
+    } catch (const InvalidArgument&) {
+      throw;
+    } catch (const std::exception& e) {  // a full disk, a file that cannot be written
+      std::cerr << "error: " << e.what() << "; the last checkpoint is intact: resume with --restart "
+                << (o_.out / "checkpoint.mpsc").string() << " once the cause is fixed\n";
+      status = std::string("stopped: I/O error: ") + e.what();
+      rc = exit_code::io_error;
     }
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
@@ -292,7 +325,12 @@ class Run {
         .set("fluid_particles_conserved", fluid_now == sim_.initial_fluid_count())
         .set("probe_rows", probes_ ? probes_->rows() : std::size_t{0})
         .set("vtu_frames", frames_ ? frames_->frames() : std::size_t{0});
-    io::write_json(o_.out / "run.json", rec);
+    try {
+      io::write_json(o_.out / "run.json", rec);
+    } catch (const std::exception& e) {
+      if (rc == exit_code::done) throw;
+      std::cerr << "error: run.json not updated: " << e.what() << '\n';
+    }
     std::fprintf(stderr, "%s: %s after %ld steps, %.1f s wall, %.2f M particle-steps/s; output in %s\n", name_.c_str(),
                  status.c_str(), sim_.steps(), sim_.wall_seconds(), sim_.particle_steps_per_second() * 1e-6,
                  o_.out.string().c_str());
@@ -305,12 +343,81 @@ class Run {
     frames_->write(s.particles(), s.reference().n0, double(s.time()));
   }
 
-  // Keeps the last two: the new one is written beside, then the names rotate.
+  // Keeps the last two. The new one is written beside (checkpoint.next.mpsc,
+  // itself via a temporary file); the current one becomes the previous through
+  // a hard link (so checkpoint.mpsc never goes missing), then the new one
+  // replaces it with an atomic rename.
   void checkpoint(const Sim& s) {
     namespace fs = std::filesystem;
-    s.save_checkpoint(o_.out / "checkpoint.next.mpsc");
-    if (fs::exists(o_.out / "checkpoint.mpsc")) fs::rename(o_.out / "checkpoint.mpsc", o_.out / "checkpoint.prev.mpsc");
-    fs::rename(o_.out / "checkpoint.next.mpsc", o_.out / "checkpoint.mpsc");
+    const fs::path now = o_.out / "checkpoint.mpsc", next = o_.out / "checkpoint.next.mpsc",
+                   prev = o_.out / "checkpoint.prev.mpsc", link = o_.out / "checkpoint.prev.mpsc.part";
+    s.save_checkpoint(next);
+    if (fs::exists(now)) {
+      std::error_code ec;
+      fs::remove(link, ec);
+      fs::create_hard_link(now, link, ec);
+      if (ec) fs::copy_file(now, link, fs::copy_options::overwrite_existing);
+      fs::rename(link, prev);
+    }
+    fs::rename(next, now);
+  }
+
+  // Restores from o.restart or, when that file is missing or damaged, from the
+  // next or previous checkpoint in its folder.
+  void restore() {
+    namespace fs = std::filesystem;
+    const fs::path asked = o_.restart, dir = asked.parent_path().empty() ? fs::path(".") : asked.parent_path();
+    std::vector<fs::path> candidates{asked};
+    for (const char* f : {"checkpoint.next.mpsc", "checkpoint.mpsc", "checkpoint.prev.mpsc"})
+      if (dir / f != asked) candidates.push_back(dir / f);
+    std::string why;
+    for (const auto& c : candidates) {
+      if (c != asked && !fs::exists(c)) continue;
+      try {
+        sim_.restore(c);
+      } catch (const io::DamagedCheckpoint& e) {
+        why += (why.empty() ? "" : "; ") + std::string(e.what());
+        continue;
+      }
+      restored_from_ = c;
+      fallback_ = why;
+      if (!why.empty())
+        std::fprintf(stderr, "%s: %s; using %s instead\n", name_.c_str(), why.c_str(), c.string().c_str());
+      std::fprintf(stderr, "%s: resumed from %s at t = %.6g s, step %ld\n", name_.c_str(), c.string().c_str(),
+                   double(sim_.time()), sim_.steps());
+      return;
+    }
+    throw InvalidArgument("--restart: nothing to resume from: " + why + "; " + dir.string() +
+                          " holds no usable checkpoint (was the run stopped before its first checkpoint?); "
+                          "start the run again without --restart");
+  }
+
+  // What the restart found and did, printed and returned for run.json.
+  io::JsonObject restart_report() const {
+    io::JsonObject r;
+    r.set("requested", o_.restart.string())
+        .set("checkpoint", restored_from_.string())
+        .set("fallback_reason", fallback_)
+        .set("time_s", resume_)
+        .set("step", sim_.steps())
+        .set("partial_files_removed", removed_);
+    std::ostringstream m;
+    m << name_ << ": restart from " << restored_from_.string() << " (t = " << resume_ << " s, step " << sim_.steps() << ")";
+    io::JsonObject tables;
+    for (const auto& t : tables_) {
+      const std::string f = t->path().filename().string();
+      tables.set(f, io::JsonObject().set("rows_kept", t->kept()).set("rows_dropped", t->dropped()));
+      m << "; " << f << ": kept " << t->kept() << " rows, dropped " << t->dropped() << " written after the checkpoint";
+    }
+    r.set("tables", tables);
+    if (frames_) {
+      r.set("frames", io::JsonObject().set("kept", frames_->kept()).set("rewritten", frames_->dropped()));
+      m << "; frames.pvd: kept " << frames_->kept() << " frames, " << frames_->dropped()
+        << " listed after the checkpoint are rewritten";
+    }
+    if (!removed_.empty()) m << "; removed " << removed_.size() << " partial file(s) of the killed run";
+    std::fprintf(stderr, "%s\n", m.str().c_str());
+    return r;
   }
 
   std::string name_;
@@ -321,6 +428,10 @@ class Run {
   io::CsvWriter* probes_ = nullptr;
   std::vector<std::unique_ptr<io::CsvWriter>> tables_;
   std::unique_ptr<io::VtuSeries> frames_;
+  std::unique_ptr<OutputLock> lock_;
+  std::filesystem::path restored_from_;
+  std::string fallback_;
+  std::vector<std::string> removed_;
 };
 
 }  // namespace mps::harness

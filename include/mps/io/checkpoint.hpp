@@ -19,21 +19,32 @@
 // complete. A truncated, corrupted or wrong-version file is refused with a
 // message saying which.
 
+#include <chrono>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <utility>
 #include <vector>
 
 #include "mps/core/error.hpp"
 #include "mps/core/parameter.hpp"
+#include "mps/core/vec.hpp"
 #include "mps/io/atomic_file.hpp"
 
 namespace mps::io {
+
+/// A checkpoint file that is missing, truncated or corrupted (as opposed to
+/// one that is intact but belongs to another case or model).
+class DamagedCheckpoint : public InvalidArgument {
+ public:
+  using InvalidArgument::InvalidArgument;
+};
 
 inline constexpr char checkpoint_magic[8] = {'M', 'P', 'S', 'C', 'K', 'P', 'T', '2'};
 inline constexpr std::uint32_t checkpoint_version = 2;
@@ -77,7 +88,7 @@ class Reader {
   }
   void get_bytes(void* p, std::size_t n) {
     if (pos_ + n > buf_.size())
-      throw InvalidArgument("checkpoint " + file_ + " is truncated (" + std::to_string(buf_.size()) + " bytes)");
+      throw DamagedCheckpoint("checkpoint " + file_ + " is truncated (" + std::to_string(buf_.size()) + " bytes)");
     std::memcpy(p, buf_.data() + pos_, n);
     pos_ += n;
   }
@@ -168,7 +179,16 @@ void write_checkpoint(const std::filesystem::path& path, const St& s,
   std::memcpy(w.buf.data() + sizeof checkpoint_magic + sizeof checkpoint_version, &size, sizeof size);
   w.put(detail::fnv1a(w.buf.data(), w.buf.size()));
   AtomicFile f(path, std::ios::out | std::ios::binary);
-  f.stream().write(w.buf.data(), static_cast<std::streamsize>(w.buf.size()));
+  // Test hook (fault injection): MPS_TEST_CHECKPOINT_DELAY_MS pauses half-way
+  // through the write, so that a test can kill the process inside it.
+  const char* delay = std::getenv("MPS_TEST_CHECKPOINT_DELAY_MS");
+  const auto half = static_cast<std::streamsize>(delay ? w.buf.size() / 2 : w.buf.size());
+  f.stream().write(w.buf.data(), half);
+  if (delay) {
+    f.stream().flush();
+    std::this_thread::sleep_for(std::chrono::milliseconds(std::atol(delay)));
+    f.stream().write(w.buf.data() + half, static_cast<std::streamsize>(w.buf.size()) - half);
+  }
   f.commit();
 }
 
@@ -180,24 +200,24 @@ void read_checkpoint(const std::filesystem::path& path, St& s,
   using S = typename St::S;
   const std::string file = path.string();
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidArgument("--restart: cannot open checkpoint " + file);
+  if (!in) throw DamagedCheckpoint("cannot open checkpoint " + file + " (missing or unreadable)");
   std::vector<char> buf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   detail::Reader r(buf, file);
   char magic[8];
   r.get_bytes(magic, sizeof magic);
-  if (std::memcmp(magic, checkpoint_magic, 7) != 0) throw InvalidArgument("checkpoint " + file + " is not an mps checkpoint");
+  if (std::memcmp(magic, checkpoint_magic, 7) != 0) throw DamagedCheckpoint("checkpoint " + file + " is not an mps checkpoint");
   const auto version = r.get<std::uint32_t>();
   if (version != checkpoint_version || magic[7] != checkpoint_magic[7])
     throw InvalidArgument("checkpoint " + file + " has version " + std::to_string(version) + "; this build reads version " +
                           std::to_string(checkpoint_version));
   const auto size = r.get<std::uint64_t>();
   if (buf.size() < size)
-    throw InvalidArgument("checkpoint " + file + " is truncated (" + std::to_string(buf.size()) + " of " +
+    throw DamagedCheckpoint("checkpoint " + file + " is truncated (" + std::to_string(buf.size()) + " of " +
                           std::to_string(size) + " bytes)");
   std::uint64_t stored;
   std::memcpy(&stored, buf.data() + buf.size() - sizeof stored, sizeof stored);
   if (buf.size() != size || detail::fnv1a(buf.data(), buf.size() - 8) != stored)
-    throw InvalidArgument("checkpoint " + file + " is corrupted (checksum mismatch)");
+    throw DamagedCheckpoint("checkpoint " + file + " is corrupted (checksum mismatch)");
   const auto dim = r.get<std::uint32_t>(), bytes = r.get<std::uint32_t>();
   const auto n = r.get<std::uint64_t>(), walls = r.get<std::uint64_t>();
   if (dim != D || bytes != sizeof(S))

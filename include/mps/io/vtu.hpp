@@ -2,7 +2,9 @@
 // ParaView output: one VTK XML UnstructuredGrid (.vtu) per frame, binary
 // appended (raw, UInt64 block headers), one vertex cell per particle, and a
 // .pvd collection that lists the frames with their times. Every file is
-// written under a temporary name and renamed when complete.
+// written under a temporary name and renamed when complete, so a hard kill
+// leaves the series as it was after the last complete frame (and at most a
+// stale ".part" file, which a restart removes).
 
 #include <cstdint>
 #include <cstdio>
@@ -113,8 +115,12 @@ class VtuSeries {
       if (t == std::string::npos || f == std::string::npos) continue;
       const double time = std::stod(line.substr(t + 10));
       const auto end = line.find('"', f + 6);
-      if (time <= resume_until * (1 + 1e-8) + 1e-12) frames_.push_back({time, line.substr(f + 6, end - f - 6)});
+      if (time <= resume_until * (1 + 1e-8) + 1e-12)
+        frames_.push_back({time, line.substr(f + 6, end - f - 6)});
+      else
+        ++dropped_;
     }
+    kept_ = frames_.size();
   }
 
   template <int D, std::floating_point S>
@@ -137,6 +143,9 @@ class VtuSeries {
   }
 
   [[nodiscard]] std::size_t frames() const noexcept { return frames_.size(); }
+  /// At a restart: frames kept, and frames listed after the restart time (rewritten as the run goes on).
+  [[nodiscard]] std::size_t kept() const noexcept { return kept_; }
+  [[nodiscard]] std::size_t dropped() const noexcept { return dropped_; }
 
  private:
   struct Frame {
@@ -146,6 +155,7 @@ class VtuSeries {
   std::filesystem::path folder_;
   std::string name_;
   std::vector<Frame> frames_;
+  std::size_t kept_ = 0, dropped_ = 0;
 };
 
 }  // namespace mps::io
