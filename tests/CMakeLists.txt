@@ -70,6 +70,23 @@ endfunction()
 mps_run_and_check(hydrostatic_vtu io hydrostatic_vtu
   RUN hydrostatic --dx 0.05 --depth 0.5 --end-time 0.05 --vtu-every 0.02
   CHECK ${_val}/check_vtu.py ${_out}/hydrostatic_vtu)
+# The same frames through VTK's own XML reader (ParaView's), and the
+# matplotlib tools: snapshots coloured by pressure and a GIF animation.
+add_test(NAME hydrostatic_vtu_vtk_reader
+  COMMAND ${Python3_EXECUTABLE} ${_val}/check_vtk_reader.py ${_out}/hydrostatic_vtu 0.02)
+add_test(NAME hydrostatic_vtu_snapshots_animation
+  COMMAND ${CMAKE_COMMAND} -E chdir ${_out}/hydrostatic_vtu sh -c
+    "${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/snapshots.py frames.pvd snapshots.png --times 0 0.04 && ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/animate.py frames.pvd movie.gif && test -s snapshots.png && test -s movie.gif")
+set_tests_properties(hydrostatic_vtu_vtk_reader hydrostatic_vtu_snapshots_animation PROPERTIES
+  FIXTURES_REQUIRED hydrostatic_vtu LABELS io)
+# ParaView's pvbatch renders a frame with tools/render_frame.py, where ParaView is installed.
+find_program(MPS_PVBATCH pvbatch)
+if(MPS_PVBATCH)
+  add_test(NAME hydrostatic_vtu_paraview_render
+    COMMAND ${MPS_PVBATCH} ${PROJECT_SOURCE_DIR}/tools/render_frame.py ${_out}/hydrostatic_vtu/frames.pvd
+            ${_out}/hydrostatic_vtu/paraview.png)
+  set_tests_properties(hydrostatic_vtu_paraview_render PROPERTIES FIXTURES_REQUIRED hydrostatic_vtu LABELS io)
+endif()
 
 foreach(example hydrostatic martin_moyce dam_break zhou)
   add_test(NAME ${example}_bad_input
@@ -81,6 +98,13 @@ endforeach()
 # moves the front.
 add_test(NAME plain_api_runs COMMAND plain_api 0.05)
 set_tests_properties(plain_api_runs PROPERTIES LABELS case PASS_REGULAR_EXPRESSION "0\\.0500,0\\.0[6-9]")
+
+# Case files: config.toml repeats a run bit-identically; bad files are refused.
+add_test(NAME config_files COMMAND ${Python3_EXECUTABLE} ${_val}/check_config.py $<TARGET_FILE:hydrostatic> ${_out}/config)
+add_test(NAME readme_case_file
+  COMMAND ${Python3_EXECUTABLE} ${_val}/check_readme_toml.py ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:martin_moyce>
+          ${_out}/readme_case_file)
+set_tests_properties(config_files readme_case_file PROPERTIES LABELS cli)
 
 # Quick versions of every case: coarse, short, one physical check each.
 mps_run_and_check(martin_moyce_quick case mm_quick
@@ -127,3 +151,14 @@ set_tests_properties(robustness_restart_determinism_signals PROPERTIES LABELS ro
 add_test(NAME crash_safety_kill_restart_lock_full_disk
   COMMAND ${Python3_EXECUTABLE} ${_val}/check_crash_safety.py $<TARGET_FILE:hydrostatic> ${_out}/crash_safety)
 set_tests_properties(crash_safety_kill_restart_lock_full_disk PROPERTIES LABELS robustness RUN_SERIAL TRUE)
+
+# The Python module (pytest, Debian's python3-pytest), the README's Python
+# snippets, and the Python Martin & Moyce example.
+if(TARGET mps_python)
+  add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  add_test(NAME python_example_martin_moyce
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/martin_moyce.py --dx 0.005715 --end-time 0.1
+            --out ${_out}/python_martin_moyce)
+  set_tests_properties(python_module python_example_martin_moyce PROPERTIES LABELS python
+    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:mps_python>")
+endif()

@@ -202,8 +202,8 @@ class Solver {
       }
       const long d = due(o.interval);
       if (o.calls < d) {
+        o.calls = d;  // first: an observer that throws (Ctrl-C, a full disk) is not called again for this time
         o.f(*this);
-        o.calls = d;
       }
     }
   }

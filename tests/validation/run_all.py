@@ -61,6 +61,17 @@ def row(case, metric, value, r, formula=""):
     metrics.setdefault(case, {})[metric] = value
 
 
+snapshots = []  # (png, caption)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import snapshots as snaps  # noqa: E402
+
+
+def snapshot(out, png, times, caption):
+    """Particles coloured by pressure at `times` (the frames nearest to them)."""
+    got = snaps.snapshots(os.path.join(out, "frames.pvd"), os.path.join(args.out, png), times, title=caption)
+    snapshots.append((png, "%s, t = %s s" % (caption, ", ".join("%.2f" % t for t in got))))
+
+
 def save(fig, name):
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, name), dpi=110)
@@ -113,7 +124,13 @@ if "janosi" in only:
             flags = ["--dx", l0, "--end-time", end, "--downstream-depth", h1, "--profile-every", 0.02]
             if not gated:
                 flags.append("--no-gate")
+            first = h1 == 0.038 and gated
+            if first:
+                flags += ["--vtu-every", 0.05]
             out, r = run("janosi_wet_bed", "janosi_h1_%.3f_%s" % (h1, tag), *flags)
+            if first:
+                snapshot(out, "janosi_snapshots.png", [0.1, 0.2, 0.3, 0.4] if not args.quick else [0.1, 0.2],
+                         "Janosi h1 = 0.038 m, gate lifted, l0 = %g m" % l0)
             p = mpsval.read_csv(os.path.join(out, "probes.csv"))
             prof = mpsval.read_csv(os.path.join(out, "profiles.csv"))
             # Stoker is valid until the back-wall reflection arrives, t < L / c0.
@@ -214,7 +231,12 @@ if "zhou" in only:
     results = {}
     for l0, c0, end in runs + study:
         name = "zhou_l0_%.3f_c0_%s" % (l0, c0 or "default")
-        out, r = run("zhou", name, "--dx", l0, "--end-time", end, *(["--c0", c0] if c0 else []))
+        frames = (l0, c0, end) == (runs + study)[-1 if args.quick else 1]
+        out, r = run("zhou", name, "--dx", l0, "--end-time", end, *(["--c0", c0] if c0 else []),
+                     *(["--vtu-every", 0.05] if frames else []))
+        if frames:
+            snapshot(out, "zhou_snapshots.png", [0.3, 0.6, 0.9, 1.2, 1.6, 2.0] if not args.quick else [0.3, 0.9, 1.5],
+                     "Zhou, l0 = %g m" % l0)
         p = mpsval.read_csv(os.path.join(out, "probes.csv"))
         results[(l0, c0)] = (p, r)
         case = "Zhou l0=%.3f m, c0=%s" % (l0, ("%g m/s" % c0) if c0 else "default %.1f m/s" % r["parameters"]["eos"]["sound_speed_m_s"])
@@ -284,5 +306,11 @@ with open(os.path.join(args.out, "report.md"), "w") as f:
         for metric, value, l0, n, wall, formula in rows:
             f.write("| %s | %.4g | %.5g | %d | %.1f | %s |\n" % (metric, value, l0, n, wall, formula))
         f.write("\n")
+    if snapshots:
+        f.write("## Snapshots\n\nParticles coloured by pressure [Pa] (walls grey). The paper shows such views "
+                "(its Fig. 5 and 11) without giving their times; these times show the release, the impact and the "
+                "reflection.\n\n")
+        for png, caption in snapshots:
+            f.write("![%s](%s)\n\n%s\n\n" % (caption, png, caption))
     f.write("Plots: " + ", ".join(sorted(n for n in os.listdir(args.out) if n.endswith(".png"))) + "\n")
 print("report: %s (%.0f s)" % (os.path.join(args.out, "report.md"), total))

@@ -15,6 +15,7 @@
 // Fields are numbers (float, double, int) or bool. A component without
 // parameters needs no struct: `parameters_of<C>` is then NoParameters.
 
+#include <charconv>
 #include <cmath>
 #include <concepts>
 #include <limits>
@@ -66,6 +67,20 @@ struct Spec {
     return s.str();
   }
 };
+
+/// The shortest text that reads back as the same number ("" for NaN): for
+/// defaults shown by --help, config files and messages that must round-trip.
+template <class T>
+std::string exact(T value) {
+  if constexpr (std::is_floating_point_v<T>) {
+    if (std::isnan(value)) return "";
+    char buf[48];
+    const auto r = std::to_chars(buf, buf + sizeof buf, value);
+    return std::string(buf, r.ptr);
+  } else {
+    return std::to_string(value);
+  }
+}
 
 /// The parameters of a component that has none.
 struct NoParameters {

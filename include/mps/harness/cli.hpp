@@ -11,6 +11,16 @@
 //
 // A flag's value is checked against its parameter's range when it is parsed:
 // "--beta: must be in (0, 1], got 1.5". Exit codes: see mps/harness/run.hpp.
+//
+// Case files: `--config case.toml` reads the same options from a TOML file
+// (CLI11's config support; keys are the flag names without "--", e.g.
+// `dx = 0.01`, `end-time = 2`); flags given on the command line override the
+// file. An unknown key, a wrong type, a value out of range or a missing file is
+// refused before anything is written, naming the key and the file, with the
+// exit code of a bad flag. Every run writes its complete effective
+// configuration to OUT/config.toml (every option, defaults included, in full
+// precision), so `--config OUT/config.toml --out OTHER` repeats the run
+// bit-identically.
 
 #include <CLI/CLI.hpp>
 
@@ -47,25 +57,33 @@ inline CLI::Validator in_range(const Spec& spec, bool integer = false) {
       range);
 }
 
+using mps::exact;
+
 /// A positive length, time, speed... with its unit.
 inline CLI::Validator positive(std::string_view unit) { return in_range(Spec{.unit = unit, .lo = 0, .lo_open = true}); }
 /// A non-negative one.
 inline CLI::Validator non_negative(std::string_view unit) { return in_range(Spec{.unit = unit, .lo = 0}); }
 
 /// --out, --end-time, --vtu-every, --probe-every, --checkpoint-every, --restart, --threads.
+/// --config, --out, --end-time, --vtu-every, --probe-every,
+/// --checkpoint-every, --restart, --threads.
 inline void add_run_flags(CLI::App& cli, RunOptions& o) {
+  cli.set_config("--config", "", "read the options from a TOML case file; flags on the command line override it");
+  cli.allow_config_extras(false);
   cli.add_option("--out", o.out, "output folder (created if missing)")->capture_default_str();
-  cli.add_option("--end-time", o.end_time, "simulated time to reach [s]")->check(positive("s"))->capture_default_str();
+  cli.add_option("--end-time", o.end_time, "simulated time to reach [s]")
+      ->check(positive("s"))
+      ->default_str(exact(o.end_time));
   cli.add_option("--vtu-every", o.frame_every, "interval between VTU frames [s] (0: no frames)")
       ->check(non_negative("s"))
-      ->capture_default_str();
+      ->default_str(exact(o.frame_every));
   cli.add_option("--probe-every", o.probe_every, "interval between probes.csv rows [s] (0: the case's default)")
       ->check(non_negative("s"))
-      ->capture_default_str();
+      ->default_str(exact(o.probe_every));
   cli.add_option("--checkpoint-every", o.checkpoint_every,
                  "interval between checkpoints [s] (0: none); checkpoint.mpsc and checkpoint.prev.mpsc in --out")
       ->check(non_negative("s"))
-      ->capture_default_str();
+      ->default_str(exact(o.checkpoint_every));
   cli.add_option("--restart", o.restart,
                  "resume from this checkpoint file (same case flags as the original run); if it is missing or "
                  "damaged, the folder's checkpoint.next.mpsc or checkpoint.prev.mpsc is used, with a message");
@@ -90,8 +108,9 @@ void add_parameter_flags(CLI::App& cli, Params& p) {
       if constexpr (std::is_same_v<T, bool>) {
         cli.add_flag(flag, value, help);
       } else {
-        auto* opt = cli.add_option(flag, value, help + ", in " + s.range())->check(in_range(s, std::is_integral_v<T>));
-        if (!s.may_be_unset) opt->capture_default_str();
+        cli.add_option(flag, value, help + ", in " + s.range())
+            ->check(in_range(s, std::is_integral_v<T>))
+            ->default_str(exact(value));
       }
     });
   });
@@ -102,9 +121,22 @@ void add_parameter_flags(CLI::App& cli, Params& p) {
 inline int main(CLI::App& cli, int argc, char** argv, const std::function<int()>& body) {
   try {
     cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return cli.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    const auto* config = cli.get_config_ptr();
+    const bool from_file = config && config->count() > 0;
+    std::string what = e.what();
+    const std::string extra = "INI was not able to parse ";
+    if (what.rfind(extra, 0) == 0) what = "unknown key '" + what.substr(extra.size()) + "'";
+    std::cerr << "error: " << what;
+    if (from_file) std::cerr << " (options read from the case file " << config->as<std::string>() << ")";
+    std::cerr << "\nRun with --help for the options and their ranges.\n";
+    return e.get_exit_code();
   }
+  detail::effective_config() = cli.config_to_str(true, true);
   try {
     return body();
   } catch (const InvalidArgument& e) {

@@ -177,6 +177,11 @@ io::JsonObject parameters_record(const Params& p) {
 }
 
 namespace detail {
+/// The effective options of a program run through harness::main (TOML), written to OUT/config.toml.
+inline std::string& effective_config() {
+  static std::string text;
+  return text;
+}
 inline volatile std::sig_atomic_t g_signal = 0;
 extern "C" inline void on_signal(int s) { g_signal = s; }
 }  // namespace detail
@@ -273,6 +278,24 @@ class Run {
     }
     rec.set("status", "running");
     io::write_json(o_.out / "run.json", rec);  // a killed run leaves status "running"
+    if (!detail::effective_config().empty()) {
+      // Parameters the case filled in (c0 from the expected speed) are written
+      // with the value this run used.
+      std::string text = detail::effective_config();
+      sim_.parameters().for_each_part([&](std::string_view, std::string_view, const auto& part) {
+        for_each_field(part, [&](const Spec& s, const auto& v) {
+          const std::string unset = std::string(s.flag) + "=\"\"";
+          const auto at = text.find("\n" + unset + "\n");
+          if (!s.flag.empty() && at != std::string::npos)
+            text.replace(at + 1, unset.size(), std::string(s.flag) + "=" + exact(v));
+        });
+      });
+      io::AtomicFile cfg(o_.out / "config.toml");
+      cfg.stream() << "# " << name_ << ": the effective options of this run (mps " << version_string
+                   << "); repeat it with --config " << (o_.out / "config.toml").string() << " --out OTHER\n"
+                   << text;
+      cfg.commit();
+    }
 
     if (o_.frame_every > 0) sim_.every(o_.frame_every, [this](const Sim& s) { frame(s); });
     if (o_.checkpoint_every > 0) sim_.every(o_.checkpoint_every, [this](const Sim& s) { checkpoint(s); });
