@@ -9,13 +9,11 @@
 #include "common/dam_break_case.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App cli("mps dam_break: a dam break in a rectangular tank, from flags (WC-MPS)");
-  app::Params prm;
-  prm.spacing = 0.01;
-  mps::harness::RunOptions o{.out = "out/dam_break", .end_time = 1.0};
+  CLI::App cli("mps dam_break: a dam break in a rectangular tank, from flags ");
+  app::Setup setup(0.01, {.out = "out/dam_break", .end_time = 1.0});
   app::DamBreakCase c;
   c.dam = {.tank_length = 2.0, .tank_height = 0.6, .column_length = 0.5, .column_height = 0.4};
-  app::add_flags(cli, prm, o);
+  setup.add_flags(cli);
   add_dam_break_flags(cli, c);
-  return mps::harness::main(cli, argc, argv, [&] { return app::run_dam_break("dam_break", c, prm, o); });
+  return mps::harness::main(cli, argc, argv, [&] { return setup.with_scheme([&](auto& prm) { return app::run_dam_break("dam_break", c, prm, setup.o); }); });
 }

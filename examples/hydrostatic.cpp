@@ -1,7 +1,7 @@
 // Still water in a tank: 1 m wide, 0.5 m deep, l0 = 0.01 m by default.
 // The bed pressure should settle at rho g H and the water should come to rest.
 //
-//   hydrostatic --out out/hydrostatic --end-time 2
+//   hydrostatic --out out/hydrostatic --end-time 2 [--scheme implicit-mps]
 //
 // probes.csv: t_s, p_bed_Pa (mean pressure of the fluid particles in the
 // lowest fluid row), mean_speed_m_s (mean speed of all fluid particles).
@@ -9,39 +9,37 @@
 #include "common/case.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App cli("mps hydrostatic: still water in a 1 m wide tank (WC-MPS)");
-  app::Params prm;
-  prm.spacing = 0.01;
-  mps::harness::RunOptions o{.out = "out/hydrostatic", .end_time = 2.0};
+  CLI::App cli("mps hydrostatic: still water in a 1 m wide tank");
+  app::Setup setup(0.01, {.out = "out/hydrostatic", .end_time = 2.0});
   double width = 1.0, depth = 0.5;
-  app::add_flags(cli, prm, o);
+  setup.add_flags(cli);
   cli.add_option("--width", width, "tank inner width [m]")->check(mps::harness::positive("m"))->capture_default_str();
   cli.add_option("--depth", depth, "water depth H [m]")->check(mps::harness::positive("m"))->capture_default_str();
   return mps::harness::main(cli, argc, argv, [&] {
-    const mps::geometry::DamBreak<double> tank{
-        .tank_length = width, .tank_height = 1.2 * depth, .column_length = width, .column_height = depth};
-    auto particles = app::prepare(prm, tank);  // fills in c0 and the fluid region first
-    app::Sim sim(std::move(particles), prm);
-    app::Run run("hydrostatic", sim, o);
-    const double l0 = prm.spacing;
-    run.probes({"t_s", "p_bed_Pa", "mean_speed_m_s"}, [l0](const app::Sim& s) {
-      const auto& P = s.particles();
-      double p_sum = 0, speed = 0;
-      std::size_t bed = 0, fluid = 0;
-      for (std::size_t i = 0; i < P.size(); ++i) {
-        if (P.kind[i] != mps::Kind::Fluid) continue;
-        const auto c = Eigen::Index(i);
-        ++fluid;
-        speed += P.u.col(c).norm();
-        if (P.x(1, c) < l0) {
-          p_sum += P.p[c];
-          ++bed;
+    return setup.with_scheme([&](auto& prm) {
+      using Sim = app::SimOf<std::remove_cvref_t<decltype(prm)>>;
+      const mps::geometry::DamBreak<double> tank{
+          .tank_length = width, .tank_height = 1.2 * depth, .column_length = width, .column_height = depth};
+      auto particles = app::prepare(prm, tank);  // fills in c0 and the fluid region first
+      Sim sim(std::move(particles), prm);
+      mps::harness::Run<Sim> run("hydrostatic", sim, setup.o);
+      const double l0 = prm.spacing;
+      run.probes({"t_s", "p_bed_Pa", "mean_speed_m_s"}, [l0](const Sim& s) {
+        const auto& P = s.particles();
+        double p_sum = 0, speed = 0;
+        std::size_t bed = 0, fluid = 0;
+        for (std::size_t i = 0; i < P.size(); ++i) {
+          if (P.kind[i] != mps::Kind::Fluid) continue;
+          const auto c = Eigen::Index(i);
+          ++fluid;
+          speed += P.u.col(c).norm();
+          if (P.x(1, c) < l0) p_sum += P.p[c], ++bed;
         }
-      }
-      return std::vector<double>{s.time(), bed ? p_sum / double(bed) : 0.0, speed / double(fluid)};
-    }, 0.01);
-    run.record(mps::io::JsonObject().set("width_m", width).set("depth_m", depth).set(
-        "rho_g_H_Pa", prm.eos.density * prm.gravity.norm() * depth));
-    return run.execute();
+        return std::vector<double>{s.time(), bed ? p_sum / double(bed) : 0.0, speed / double(fluid)};
+      }, 0.01);
+      run.record(mps::io::JsonObject().set("width_m", width).set("depth_m", depth).set(
+          "rho_g_H_Pa", prm.eos.density * prm.gravity.norm() * depth));
+      return run.execute();
+    });
   });
 }

@@ -11,15 +11,13 @@
 
 int main(int argc, char** argv) {
   CLI::App cli("mps janosi_wet_bed: dam break onto a wet bed with a lifted gate, Janosi et al. (2004)");
-  app::Params prm;
-  prm.spacing = 0.0025;
-  mps::harness::RunOptions o{.out = "out/janosi_wet_bed", .end_time = 0.6};
+  app::Setup setup(0.0025, {.out = "out/janosi_wet_bed", .end_time = 0.6});
   app::DamBreakCase c;
   c.dam = {.tank_length = 0.38 + 2.55, .tank_height = 0.25, .column_length = 0.38, .column_height = 0.15,
            .downstream_depth = 0.038, .gate_speed = 1.5};
   c.profile_every = 0.02;
   bool no_gate = false;
-  app::add_flags(cli, prm, o);
+  setup.add_flags(cli);
   cli.add_option("--downstream-depth", c.dam.downstream_depth, "still water depth downstream [m] (0.038 or 0.018)")
       ->check(mps::harness::positive("m"))
       ->capture_default_str();
@@ -30,6 +28,6 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   return mps::harness::main(cli, argc, argv, [&] {
     if (no_gate) c.dam.gate_speed = 0;
-    return app::run_dam_break("janosi_wet_bed", c, prm, o);
+    return setup.with_scheme([&](auto& prm) { return app::run_dam_break("janosi_wet_bed", c, prm, setup.o); });
   });
 }

@@ -10,11 +10,9 @@
 
 int main(int argc, char** argv) {
   CLI::App cli("mps larocque: dry-bed dam break, LaRocque et al. (2013)");
-  app::Params prm;
-  prm.spacing = 0.01;
-  mps::harness::RunOptions o{.out = "out/larocque", .end_time = 2.0};
+  app::Setup setup(0.01, {.out = "out/larocque", .end_time = 2.0});
   double h0 = 0.25;
-  app::add_flags(cli, prm, o);
+  setup.add_flags(cli);
   cli.add_option("--h0", h0, "reservoir depth [m] (0.25 or 0.35)")->check(mps::harness::positive("m"))->capture_default_str();
   return mps::harness::main(cli, argc, argv, [&] {
     const double gate = 3.37;
@@ -27,6 +25,6 @@ int main(int argc, char** argv) {
     c.gauges = {gate - 0.9, gate - 0.3, gate, gate + 1.0};
     c.gauge_names = {"h_gate_minus_0.9m_m", "h_gate_minus_0.3m_m", "h_gate_m", "h_gate_plus_1m_m"};
     c.default_probe_every = 0.005;
-    return app::run_dam_break("larocque", c, prm, o);
+    return setup.with_scheme([&](auto& prm) { return app::run_dam_break("larocque", c, prm, setup.o); });
   });
 }

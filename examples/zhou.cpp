@@ -11,9 +11,7 @@
 
 int main(int argc, char** argv) {
   CLI::App cli("mps zhou: dam break impacting the downstream wall, Zhou et al. (1999)");
-  app::Params prm;
-  prm.spacing = 0.01;
-  mps::harness::RunOptions o{.out = "out/zhou", .end_time = 2.0};
+  app::Setup setup(0.01, {.out = "out/zhou", .end_time = 2.0});
   app::DamBreakCase c;
   c.dam = {.tank_length = 3.22, .tank_height = 1.0, .column_length = 1.2, .column_height = 0.6};
   c.gauges = {2.725, 2.228};
@@ -23,6 +21,6 @@ int main(int argc, char** argv) {
   c.sensor_diameter = 0.09;
   c.front = false;
   c.default_probe_every = 0.001;
-  app::add_flags(cli, prm, o);
-  return mps::harness::main(cli, argc, argv, [&] { return app::run_dam_break("zhou", c, prm, o); });
+  setup.add_flags(cli);
+  return mps::harness::main(cli, argc, argv, [&] { return setup.with_scheme([&](auto& prm) { return app::run_dam_break("zhou", c, prm, setup.o); }); });
 }

@@ -55,7 +55,7 @@ struct PyParameters {
   Params p;
   explicit PyParameters(const std::string& scheme) {
     if (scheme != "wc-mps")
-      throw mps::InvalidArgument("scheme '" + scheme + "' is not available; this build has: wc-mps");
+      throw mps::InvalidArgument("scheme '" + scheme + "' is not available from Python yet; this module has: wc-mps");
   }
   py::object get(const std::string& key) {
     auto all = fields(p);

@@ -7,7 +7,8 @@ add_executable(mps_tests
   test_eos.cpp
   test_neighbors.cpp
   test_operators.cpp
-  test_solver.cpp)
+  test_solver.cpp
+  test_pressure.cpp)
 target_link_libraries(mps_tests PRIVATE mps::mps Catch2::Catch2)
 mps_project_target(mps_tests)
 catch_discover_tests(mps_tests PROPERTIES LABELS unit)
@@ -79,12 +80,14 @@ add_test(NAME hydrostatic_vtu_snapshots_animation
     "${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/snapshots.py frames.pvd snapshots.png --times 0 0.04 && ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/animate.py frames.pvd movie.gif && test -s snapshots.png && test -s movie.gif")
 set_tests_properties(hydrostatic_vtu_vtk_reader hydrostatic_vtu_snapshots_animation PROPERTIES
   FIXTURES_REQUIRED hydrostatic_vtu LABELS io)
-# ParaView's pvbatch renders a frame with tools/render_frame.py, where ParaView is installed.
+# ParaView's pvbatch renders a frame with tools/render_frame.py, where ParaView
+# (paraview, python3-paraview) and, for Debian's X-only build, xvfb-run are installed.
 find_program(MPS_PVBATCH pvbatch)
-if(MPS_PVBATCH)
+find_program(MPS_XVFB_RUN xvfb-run)
+if(MPS_PVBATCH AND MPS_XVFB_RUN)
   add_test(NAME hydrostatic_vtu_paraview_render
-    COMMAND ${MPS_PVBATCH} ${PROJECT_SOURCE_DIR}/tools/render_frame.py ${_out}/hydrostatic_vtu/frames.pvd
-            ${_out}/hydrostatic_vtu/paraview.png)
+    COMMAND ${MPS_XVFB_RUN} -a ${MPS_PVBATCH} ${PROJECT_SOURCE_DIR}/tools/render_frame.py
+            ${_out}/hydrostatic_vtu/frames.pvd ${_out}/hydrostatic_vtu/paraview.png)
   set_tests_properties(hydrostatic_vtu_paraview_render PROPERTIES FIXTURES_REQUIRED hydrostatic_vtu LABELS io)
 endif()
 
@@ -115,6 +118,17 @@ function(mps_case_test name check)
     CHECK ${_val}/check_case.py ${check} ${_out}/${name}_quick)
 endfunction()
 mps_case_test(janosi front janosi_wet_bed --dx 0.01 --end-time 0.25)
+# The semi-implicit scheme on the same quick cases.
+mps_run_and_check(martin_moyce_quick_implicit case mm_quick_implicit
+  RUN martin_moyce --n2 2 --dx 0.005715 --end-time 0.1 --scheme implicit-mps
+  CHECK ${_val}/check_martin_moyce.py quick ${_out}/mm_quick_implicit)
+mps_case_test(zhou_implicit zhou zhou --dx 0.03 --end-time 1.2 --scheme implicit-mps --courant 0.1)
+# A pressure Poisson solve capped at one iteration stops the run with exit 3
+# and the documented message (step, time, iterations, residual).
+add_test(NAME implicit_convergence_failure
+  COMMAND hydrostatic --dx 0.05 --end-time 0.1 --scheme implicit-mps --max-iterations 1 --out ${_out}/implicit_fail)
+set_tests_properties(implicit_convergence_failure PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "pressure Poisson equation not solved at step 0, t = 0 s: 1 conjugate-gradient iterations \\(cap 1\\)")
 mps_case_test(janosi_no_gate front janosi_wet_bed --dx 0.01 --end-time 0.25 --no-gate --downstream-depth 0.018)
 mps_case_test(larocque front larocque --dx 0.03 --end-time 0.5)
 mps_case_test(zhou zhou zhou --dx 0.03 --end-time 1.2)

@@ -1,5 +1,7 @@
 """Renders one frame of an mps run in ParaView, particles coloured by
-pressure, to a PNG. Run it with ParaView's own Python (Debian: paraview):
+pressure, to a PNG. Run it with ParaView's own Python (Debian: paraview,
+python3-paraview; Debian's build needs an X display, so on a server prefix
+xvfb-run -a):
   pvbatch tools/render_frame.py OUT/frames.pvd frame.png [TIME_S]
 TIME_S picks the frame (default: the last); the image is 1600 x 800 pixels."""
 import sys

@@ -72,8 +72,10 @@ inline void add_dam_break_flags(CLI::App& cli, DamBreakCase& c) {
       ->capture_default_str();
 }
 
-/// Runs the case with the model's parameters `prm` and the run options `o`.
-inline int run_dam_break(const std::string& name, const DamBreakCase& c, Params& prm, const mps::harness::RunOptions& o) {
+/// Runs the case with a model's parameters `prm` and the run options `o`.
+template <class Params>
+int run_dam_break(const std::string& name, const DamBreakCase& c, Params& prm, const mps::harness::RunOptions& o) {
+  using Sim = SimOf<Params>;
   const auto& dam = c.dam;
   for (double g : c.gauges)
     if (g > dam.tank_length)
@@ -85,7 +87,7 @@ inline int run_dam_break(const std::string& name, const DamBreakCase& c, Params&
                                  std::to_string(dam.tank_height) + " m)");
   auto particles = prepare(prm, dam);  // fills in c0 and the fluid region first
   Sim sim(std::move(particles), prm, dam.moving_walls());
-  Run run(name, sim, o);
+  mps::harness::Run<Sim> run(name, sim, o);
   const double l0 = prm.spacing;
 
   std::vector<std::string> cols{"t_s"};

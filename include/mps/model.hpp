@@ -16,6 +16,7 @@
 #include "mps/integrators/fractional_step.hpp"
 #include "mps/kernels/cubic.hpp"
 #include "mps/neighbors/verlet.hpp"
+#include "mps/pressure/semi_implicit.hpp"
 #include "mps/pressure/wc_mps.hpp"
 #include "mps/turbulence/sps_smagorinsky.hpp"
 
@@ -34,6 +35,13 @@ struct model {
   using pressure = pressure::WcMps;                   ///< pressure scheme
   using integrator = integrators::FractionalStep;     ///< time step
   using neighbors = neighbors::VerletCellList<D, S>;  ///< neighbour list
+};
+
+/// The default model with the semi-implicit (pressure Poisson) scheme.
+template <int D, std::floating_point S = double>
+  requires Dimension<D>
+struct semi_implicit_model : model<D, S> {
+  using pressure = pressure::SemiImplicit;
 };
 
 }  // namespace mps

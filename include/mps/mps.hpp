@@ -39,6 +39,7 @@
 #include "mps/turbulence/none.hpp"
 #include "mps/turbulence/sps_smagorinsky.hpp"
 #include "mps/pressure/concept.hpp"
+#include "mps/pressure/semi_implicit.hpp"
 #include "mps/pressure/wc_mps.hpp"
 #include "mps/integrators/concept.hpp"
 #include "mps/integrators/fractional_step.hpp"

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "mps/core/error.hpp"
@@ -117,5 +118,29 @@ struct Parameters {
     return warnings;
   }
 };
+
+/// Copies every parameter that `to` shares with `from` (same slot and key,
+/// same type) and the case's vectors: e.g. the settings given for one model
+/// onto a model that differs in one slot.
+template <class A, class B>
+void copy_shared(const Parameters<A>& from, Parameters<B>& to) {
+  static_assert(Parameters<A>::D == Parameters<B>::D, "copy_shared: the models' dimensions differ");
+  to.for_each_part([&](std::string_view slot, std::string_view, auto& dst) {
+    for_each_field(dst, [&](const Spec& ds, auto& dv) {
+      from.for_each_part([&](std::string_view from_slot, std::string_view, const auto& src) {
+        if (from_slot != slot) return;
+        for_each_field(src, [&](const Spec& ss, const auto& sv) {
+          if constexpr (std::is_same_v<std::remove_cvref_t<decltype(sv)>, std::remove_cvref_t<decltype(dv)>>)
+            if (ss.key == ds.key) dv = sv;
+        });
+      });
+    });
+  });
+  to.gravity = from.gravity;
+  to.domain_lo = from.domain_lo;
+  to.domain_hi = from.domain_hi;
+  to.fluid_lo = from.fluid_lo;
+  to.fluid_hi = from.fluid_hi;
+}
 
 }  // namespace mps

@@ -6,6 +6,7 @@ struct NoSignalSpeed {
   static constexpr const char* name = "no signal speed";
   using parameters = mps::NoParameters;
   explicit NoSignalSpeed(const parameters&) {}
+  static constexpr bool solves(mps::Kind k) { return k == mps::Kind::Fluid; }
   template <class St>
   void initialize(St&) {}
   template <class St>

@@ -29,7 +29,7 @@ ap = argparse.ArgumentParser()
 ap.add_argument("--bin", required=True)
 ap.add_argument("--out", required=True)
 ap.add_argument("--quick", action="store_true")
-ap.add_argument("--only", default="martin_moyce,janosi,larocque,zhou")
+ap.add_argument("--only", default="martin_moyce,janosi,larocque,zhou,implicit")
 ap.add_argument("--threads", type=int, default=0)
 ap.add_argument("--reuse", action="store_true", help="reuse completed runs already in --out (recompute metrics, plots)")
 args = ap.parse_args()
@@ -292,6 +292,73 @@ if "zhou" in only:
         ax.legend(fontsize=7)
         ax.grid(alpha=0.3)
         save(fig, "zhou_P1_%s.png" % label)
+
+# ---- 5. Semi-implicit MPS beside WC-MPS ----------------------------------------
+# The same cases with --scheme implicit-mps (pressure Poisson equation, C = 0.1)
+# and with the paper's WC-MPS: hydrostatic bed pressure, the Martin & Moyce
+# front, the Zhou gauges before the reflected wave and the P1 noise; steps,
+# CG iterations and the wall-time ratio implicit / WC-MPS at the same l0.
+if "implicit" in only:
+    H, g_h = 0.5, RHO * G * 0.5
+    side = "Semi-implicit MPS beside WC-MPS"
+    hl0 = 0.02
+    for scheme in ("wc-mps", "implicit-mps"):
+        extra = ["--scheme", scheme] + (["--courant", "0.1"] if scheme == "implicit-mps" else [])
+        out, r = run("hydrostatic", "hydro_%s_l0_%.3f" % (scheme, hl0), "--dx", hl0, "--end-time",
+                     0.3 if args.quick else 1.0, *extra)
+        p = mpsval.read_csv(os.path.join(out, "probes.csv"))
+        sel = p["t_s"] >= (0.1 if args.quick else 0.5)
+        ref = RHO * G * (H - hl0 / 2)  # the bed row's depth
+        row(side, "%s hydrostatic bed-pressure mean / rho g (H - l0/2) - 1" % scheme, p["p_bed_Pa"][sel].mean() / ref - 1, r,
+            "t in [0.5, 1] s, l0 = %g m" % hl0)
+        row(side, "%s hydrostatic bed-pressure std / rho g H" % scheme, p["p_bed_Pa"][sel].std() / g_h, r, "t in [0.5, 1] s")
+        row(side, "%s steps (hydrostatic)" % scheme, r["steps"], r)
+        if "pressure_solver" in r:
+            row(side, "%s CG iterations per step, mean (hydrostatic)" % scheme,
+                r["pressure_solver"]["mean_iterations_per_step"], r)
+    a = 0.05715
+    mm_l0 = a / 10 if args.quick else a / 40
+    walls = {}
+    for scheme in ("wc-mps", "implicit-mps"):
+        extra = ["--scheme", scheme] + (["--courant", "0.1"] if scheme == "implicit-mps" else [])
+        name = ("mm_n2_2_l0_%.5f" % mm_l0) if scheme == "wc-mps" else "mm_implicit_l0_%.5f" % mm_l0
+        out, r = run("martin_moyce", name, "--n2", 2, "--dx", mm_l0, "--end-time", 0.1 if args.quick else 0.3, *extra)
+        ez, eh = mpsval.martin_moyce_errors(mpsval.read_csv(os.path.join(out, "probes.csv")), 2)
+        row(side, "%s Martin & Moyce Z error, l0 = a/%d" % (scheme, round(a / mm_l0)), ez, r)
+        row(side, "%s Martin & Moyce H error, l0 = a/%d" % (scheme, round(a / mm_l0)), eh, r)
+        row(side, "%s steps (Martin & Moyce)" % scheme, r["steps"], r)
+        walls[("mm", scheme)] = r["wall_time_s"]
+    zl0, zend = (0.03, 1.4) if args.quick else (0.01, 4.0)
+    h1, h2 = mpsval.data("zhou_1999_gauge_H1.csv"), mpsval.data("zhou_1999_gauge_H2.csv")
+    for scheme in ("wc-mps", "implicit-mps"):
+        extra = ["--scheme", scheme] + (["--courant", "0.1"] if scheme == "implicit-mps" else [])
+        name = ("zhou_l0_%.3f_c0_default" % zl0) if scheme == "wc-mps" else "zhou_implicit_l0_%.3f" % zl0
+        out, r = run("zhou", name, "--dx", zl0, "--end-time", zend, *extra)
+        p = mpsval.read_csv(os.path.join(out, "probes.csv"))
+        for gname, gd in (("H1", h1), ("H2", h2)):
+            t = gd["t_s_raw"] - 3.42
+            m = (t >= 0) & (t <= min(1.3, p["t_s"][-1]))
+            row(side, "%s Zhou %s RMS error, t <= 1.3 s [m]" % (scheme, gname),
+                mpsval.rms_error(p["t_s"], p[gname + "_m"], t[m], gd["h_m"][m]), r)
+        ps, ts = p["P1_Pa"] / (RHO * G * 0.6), p["t_s"] * math.sqrt(G / 0.6)
+        dt_probe = float(np.median(np.diff(p["t_s"])))
+        k = max(1, int(round(0.02 / dt_probe)))
+        smooth = np.convolve(ps, np.ones(k) / k, mode="same")
+        sel = (ts >= 3.2) & (ts <= 5)
+        if sel.any():
+            row(side, "%s Zhou P1 noise / rho g H (wall-particle sensor)" % scheme,
+                float(np.sqrt(np.mean((ps[sel] - smooth[sel]) ** 2))), r,
+                "RMS of raw minus its 20 ms moving average, t* in [3.2, 5]")
+            row(side, "%s Zhou P1 mean / rho g H, t* in [3.2, 5]" % scheme, float(ps[sel].mean()), r)
+        row(side, "%s steps (Zhou)" % scheme, r["steps"], r)
+        if "pressure_solver" in r:
+            row(side, "%s CG iterations per step, mean / max (Zhou)" % scheme,
+                r["pressure_solver"]["mean_iterations_per_step"], r,
+                "max %d" % r["pressure_solver"]["max_iterations_per_step"])
+        walls[("zhou", scheme)] = r["wall_time_s"]
+    for case in ("mm", "zhou"):
+        row(side, "wall time implicit / WC-MPS, %s" % ("Martin & Moyce" if case == "mm" else "Zhou"),
+            walls[(case, "implicit-mps")] / walls[(case, "wc-mps")], r)
 
 # ---- report ------------------------------------------------------------------
 total = time.time() - t_start

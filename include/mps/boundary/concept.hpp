@@ -30,6 +30,7 @@ enum class Use {
   velocity_gradient,     ///< the SPS model's velocity gradient
   pressure_gradient,     ///< the pressure gradient and its minimum p_hat
   collision,             ///< the collision guard
+  pressure_poisson,      ///< the Laplacian of a pressure Poisson equation (semi-implicit schemes)
 };
 
 /// A boundary handler B for the solver state St:
@@ -41,8 +42,9 @@ enum class Use {
 ///    gives up against a neighbour of that kind (1: the neighbour takes none),
 ///  - `prescribe_motion(s)`: velocities of moving solid particles at s.time,
 ///  - `advance(s, dt)`: moves them,
-///  - `update_pressure(s)`: pressure (and number density) of its particles,
-///    once the pressure scheme has set the fluid's.
+///  - `update_pressure(s)`: pressure (and number density) of those of its
+///    particles whose pressure the scheme does not solve for
+///    (St::pressure_type::solves(kind) false), once the scheme has run.
 template <class B, class St>
 concept BoundaryHandler = requires(const B& b, St& s, typename St::S dt, Kind k) {
   { B::name } -> std::convertible_to<std::string_view>;

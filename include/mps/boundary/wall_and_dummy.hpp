@@ -8,7 +8,11 @@
 //  - Every kind takes part in every sum except the artificial viscosity, which
 //    acts between fluid particles only so that the numerical damping adds no
 //    wall friction (walls are no-slip for the physical viscosity: they carry
-//    their own velocity).
+//    their own velocity), and the Laplacian of a pressure Poisson equation,
+//    which dummy particles do not enter (Koshizuka et al. 1998): wall
+//    particles are unknowns of the equation, dummies only complete n.
+//  - With a scheme that solves for the wall particles' pressure (semi-implicit
+//    MPS), the walls keep that pressure; dummies still take the walls' mean.
 //  - Wall particles get their pressure from the equation of state applied to
 //    their own number density, p = 0 when they pass the free-surface test, and
 //    clamped at zero so that a wall never pulls fluid towards it
@@ -51,7 +55,9 @@ struct WallAndDummy {
   }
 
   [[nodiscard]] static constexpr bool takes_part(Use use, Kind k) noexcept {
-    return use == Use::artificial_viscosity ? k == Kind::Fluid : true;
+    if (use == Use::artificial_viscosity) return k == Kind::Fluid;
+    if (use == Use::pressure_poisson) return k != Kind::Dummy;
+    return true;
   }
 
   [[nodiscard]] static constexpr double collision_share(Kind k) noexcept { return k == Kind::Fluid ? 0.5 : 1.0; }
@@ -81,7 +87,9 @@ struct WallAndDummy {
     const S n0 = s.reference.n0;
     const auto& kind = P.kind;
     const auto counted = participants<WallAndDummy, Use::number_density>(kind);
-    operators::for_each_target(P.size(), [&](std::size_t i) { return kind[i] == Kind::Wall; }, [&](std::size_t i) {
+    constexpr bool walls_solved = St::pressure_type::solves(Kind::Wall);
+    operators::for_each_target(P.size(), [&](std::size_t i) { return !walls_solved && kind[i] == Kind::Wall; },
+                               [&](std::size_t i) {
       operators::NumberDensitySum<S> ns;
       c.for_each_pair(i, counted, ns);
       const auto k = static_cast<Eigen::Index>(i);

@@ -94,11 +94,14 @@ inline void add_run_flags(CLI::App& cli, RunOptions& o) {
 
 /// One flag per described parameter that has a flag name, bound to the
 /// parameter itself (its current value is the default shown by --help).
+/// With `skip_existing`, flags the program already has are left alone (the
+/// parameters of a second model that shares them; see copy_shared).
 template <class Params>
-void add_parameter_flags(CLI::App& cli, Params& p) {
+void add_parameter_flags(CLI::App& cli, Params& p, bool skip_existing = false) {
   p.for_each_part([&](std::string_view slot, std::string_view, auto& part) {
     for_each_field(part, [&](const Spec& s, auto& value) {
       if (s.flag.empty()) return;
+      if (skip_existing && cli.get_option_no_throw("--" + std::string(s.flag)) != nullptr) return;
       using T = std::remove_cvref_t<decltype(value)>;
       std::string help(s.label);
       if (s.unit != "-") help += " [" + std::string(s.unit) + "]";

@@ -305,7 +305,7 @@ class Run {
     std::signal(SIGTERM, detail::on_signal);
     sim_.every(0, [&](const Sim& s) {
       if (detail::g_signal) throw Interrupted("interrupted by signal " + std::to_string(int(detail::g_signal)));
-      progress.update(double(s.time()), s.steps(), double(s.dt()), s.particles().size());
+      progress.update(double(s.time()), s.steps(), double(s.dt()), s.particles().size(), false, solver_summary());
     });
 
     int rc = exit_code::done;
@@ -335,7 +335,18 @@ class Run {
     }
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
-    progress.update(double(sim_.time()), sim_.steps(), double(sim_.dt()), sim_.particles().size(), true);
+    progress.update(double(sim_.time()), sim_.steps(), double(sim_.dt()), sim_.particles().size(), true,
+                    solver_summary());
+    if constexpr (requires { sim_.state().pressure.mean_iterations(); }) {
+      const auto& ps = sim_.state().pressure;
+      rec.set("pressure_solver", io::JsonObject()
+                                     .set("solves", ps.solves_done())
+                                     .set("mean_iterations_per_step", ps.mean_iterations())
+                                     .set("max_iterations_per_step", ps.max_iterations_used())
+                                     .set("last_iterations", ps.last_iterations())
+                                     .set("last_relative_residual", ps.last_residual())
+                                     .set("last_unknowns", ps.last_unknowns()));
+    }
     for (auto& t : tables_) t->close();
     const std::size_t fluid_now = sim_.particles().count(Kind::Fluid);
     rec.set("status", status)
@@ -361,6 +372,18 @@ class Run {
   }
 
  private:
+  // Linear-solver figures of a scheme that reports them, for the progress line.
+  std::string solver_summary() const {
+    if constexpr (requires { sim_.state().pressure.mean_iterations(); }) {
+      const auto& ps = sim_.state().pressure;
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "PPE %ld it (mean %.1f, max %ld), residual %.1e", ps.last_iterations(),
+                    ps.mean_iterations(), ps.max_iterations_used(), ps.last_residual());
+      return buf;
+    }
+    return {};
+  }
+
   void frame(const Sim& s) {
     if (!frames_) frames_ = std::make_unique<io::VtuSeries>(o_.out, "frames", resume_);
     frames_->write(s.particles(), s.reference().n0, double(s.time()));

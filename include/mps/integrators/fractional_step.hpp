@@ -21,8 +21,12 @@
 // (measured: mean speed 0.09 m/s after 1 s in a 0.5 m tank at l0 = 0.02 m).
 //
 // Time step: dt = C l0 / max(c, |u|max), with c the pressure scheme's signal
-// speed (eq. 21 for c = c0), and dt <= viscous_number l0^2 / nu_max. A step
-// below min_dt_fraction x C l0 / c stops the run.
+// speed (eq. 21 for c = c0), dt <= viscous_number l0^2 / nu_max, and
+// dt <= C sqrt(l0 / |g|), the time a particle at rest needs to fall about l0
+// (binding only for a scheme with no sound speed, whose first steps have no
+// velocity to go by). A step below min_dt_fraction x the reference step
+// C l0 / c_ref stops the run, c_ref = c, or without a sound speed the largest
+// of |u|max, the case's expected speed and sqrt(|g| l0).
 //
 // Every pass is one operator sum per particle (mps/operators), over the
 // neighbours the boundary component admits; each pass reads only the fields it
@@ -126,9 +130,12 @@ struct FractionalStep {
     }
     const S C = S(prm.courant), l0 = s.params.spacing;
     const S c = s.pressure.signal_speed(s);
-    const S reference = c > 0 ? C * l0 / c : C * l0 / std::max(std::sqrt(umax2), S(s.params.expected_max_speed));
+    const S g = s.params.gravity.norm();
+    const S c_ref = c > 0 ? c : std::max({std::sqrt(umax2), S(s.params.expected_max_speed), std::sqrt(g * l0)});
+    const S reference = C * l0 / c_ref;
     S dt = c > 0 ? reference : std::numeric_limits<S>::infinity();
     if (umax2 > 0) dt = std::min(dt, C * l0 / std::sqrt(umax2));
+    if (g > 0) dt = std::min(dt, C * std::sqrt(l0 / g));
     const S nu = S(prm.viscosity) + artificial_kinematic_viscosity<St::D>(c, l0) + numax;
     if (nu > 0) dt = std::min(dt, S(prm.viscous_number) * l0 * l0 / nu);
     if (!(dt >= S(prm.min_dt_fraction) * reference) || !std::isfinite(dt)) {

@@ -83,7 +83,8 @@ class CsvWriter {
     char buf[32];
     for (std::size_t c = 0; c < values.size(); ++c) {
       std::snprintf(buf, sizeof buf, "%.10g", values[c]);
-      line += (c ? "," : "") + std::string(buf);
+      if (c) line += ',';
+      line.append(buf);
     }
     line += '\n';
     out_.write(line.data(), static_cast<std::streamsize>(line.size()));

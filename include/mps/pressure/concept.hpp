@@ -24,6 +24,7 @@
 #include <concepts>
 #include <string_view>
 
+#include "mps/core/kind.hpp"
 #include "mps/core/parameter.hpp"
 
 namespace mps::pressure {
@@ -35,9 +36,12 @@ namespace mps::pressure {
 ///  - `initialize(s)`: called once when the solver is built (e.g. an initial
 ///    pressure field), after the first neighbour list,
 ///  - `update(s, dt)`: P.n and P.p of every fluid particle at the predicted
-///    positions and velocities.
+///    positions and velocities (and of the solid kinds it solves for),
+///  - `solves(kind)` (static, constexpr): whether update() sets the pressure
+///    of particles of that kind; the boundary sets the others.
 template <class P, class St>
-concept PressureScheme = requires(P& p, const P& cp, St& s, const St& cs, typename St::S dt) {
+concept PressureScheme = requires(P& p, const P& cp, St& s, const St& cs, typename St::S dt, Kind k) {
+  { P::solves(k) } -> std::convertible_to<bool>;
   { P::name } -> std::convertible_to<std::string_view>;
   requires Described<typename P::parameters>;
   requires std::constructible_from<P, const typename P::parameters&>;

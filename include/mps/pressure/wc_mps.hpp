@@ -32,6 +32,9 @@ struct WcMps {
   WcMps() : WcMps(parameters{}) {}
   explicit WcMps(const parameters& p) : prm(p) {}
 
+  /// The fluid only: the boundary gives its particles their pressure.
+  [[nodiscard]] static constexpr bool solves(Kind k) noexcept { return k == Kind::Fluid; }
+
   template <class St>
   [[nodiscard]] typename St::S signal_speed(const St& s) const {
     return s.eos.sound_speed();

@@ -1,0 +1,259 @@
+#pragma once
+// Semi-implicit MPS (Koshizuka & Oka 1996): the pressure from a pressure
+// Poisson equation (PPE) at the predicted positions, solved each step. With
+// the mixed source term of Tanaka & Masunaga (2010, J. Comput. Phys.
+// 229:4279), which blends the velocity divergence with the number-density
+// deviation, and a small artificial compressibility (Ikeda et al. 2001) that
+// keeps the matrix definite:
+//
+//   <lap p>_i - (rho0 alpha / dt^2) p_i
+//       = (1 - gamma) (rho0 / dt) <div u*>_i - gamma (rho0 / dt^2) (n*_i - n0) / n0
+//
+// <lap p>_i = 2d/(lambda n0) sum_j (p_j - p_i) w_ij over the neighbours the
+// boundary admits for Use::pressure_poisson (fluid and walls for
+// WallAndDummy; dummies do not enter), <div u*> over all neighbours. The
+// unknowns are the fluid particles and the wall particles (the kinds the
+// boundary admits) that are not on the free surface (n* < beta n0: Dirichlet
+// p = 0) and, for walls, have a fluid particle within re (walls away from the
+// water get p = 0). Multiplied by -lambda n0 / (2d) each row reads
+//   sum_j w_ij (p_i - p_j) + (lambda n0 / 2d)(rho0 alpha / dt^2) p_i = -(lambda n0 / 2d) rhs_i,
+// a symmetric matrix (w_ij = w_ji, the same lambda and n0 in every row) with a
+// positive diagonal that dominates: symmetric positive definite, solved by
+// Eigen's conjugate gradient with a diagonal (Jacobi) preconditioner, warm
+// started from the last pressure. The matrix is assembled in parallel from the
+// neighbour list into storage reused between steps. A solve that does not
+// reach the tolerance within the iteration cap stops the run, naming the
+// step, the time, the iterations and the residual.
+//
+// gamma = 0.5 by default: in still water (1 m x 0.5 m, l0 = 0.02 m, C = 0.1)
+// the bed pressure's standard deviation over t in [0.5, 1] s is 0.7 % of its
+// mean with 0.5 and 6 % with 0.01 (the small values of Tanaka & Masunaga);
+// C = 0.1 halves the noise of C = 0.2 again.
+//
+// Negative pressures (tension) are set to 0 after the solve unless
+// keep_negative_pressure, as in WC-MPS; the correction uses the minimum-form
+// gradient. No sound speed: signal_speed() is 0, so the time step follows the
+// flow speed (C l0 / |u|max), the fall of a particle over l0 and the viscous limit.
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "mps/boundary/concept.hpp"
+#include "mps/core/error.hpp"
+#include "mps/core/parameter.hpp"
+#include "mps/operators/divergence.hpp"
+#include "mps/operators/number_density.hpp"
+#include "mps/pressure/concept.hpp"
+
+namespace mps::pressure {
+
+struct SemiImplicitParameters {
+  double relaxation = 0.5;        ///< gamma of the mixed source term [-], in [0, 1]
+  double compressibility = 1e-9;  ///< alpha [1/Pa]: artificial compressibility
+  double tolerance = 1e-8;        ///< relative residual |A p - b| / |b| the solve must reach
+  int max_iterations = 2000;      ///< conjugate-gradient iteration cap
+  bool keep_negative_pressure = false;
+
+  template <class V>
+  void describe(V& v) {
+    v(Spec{.key = "relaxation", .flag = "relaxation", .label = "PPE relaxation coefficient (gamma)",
+           .note = "weight of the number-density deviation in the source term (Tanaka & Masunaga 2010)", .lo = 0,
+           .hi = 1},
+      relaxation);
+    v(Spec{.key = "compressibility_1_Pa", .flag = "compressibility", .label = "artificial compressibility (alpha)",
+           .unit = "1/Pa", .lo = 0, .hi = 1e-3},
+      compressibility);
+    v(Spec{.key = "tolerance", .flag = "tolerance", .label = "PPE solver relative tolerance", .lo = 0, .hi = 1,
+           .lo_open = true, .hi_open = true},
+      tolerance);
+    v(Spec{.key = "max_iterations", .flag = "max-iterations", .label = "PPE solver iteration cap", .lo = 1, .hi = 1e8},
+      max_iterations);
+    v(Spec{.key = "keep_negative_pressure", .flag = "keep-negative-pressure",
+           .label = "keep fluid pressures below zero instead of clamping them to 0"},
+      keep_negative_pressure);
+  }
+};
+
+class SemiImplicit {
+ public:
+  static constexpr std::string_view name =
+      "semi-implicit MPS: pressure Poisson equation, mixed source (Koshizuka & Oka 1996; Tanaka & Masunaga 2010)";
+  using parameters = SemiImplicitParameters;
+
+  SemiImplicit() : SemiImplicit(parameters{}) {}
+  explicit SemiImplicit(const parameters& p) : prm(p) { validate_fields(p, name); }
+
+  /// Fluid and wall particles are unknowns of the equation.
+  [[nodiscard]] static constexpr bool solves(Kind k) noexcept { return k == Kind::Fluid || k == Kind::Wall; }
+
+  template <class St>
+  [[nodiscard]] typename St::S signal_speed(const St&) const {
+    return 0;
+  }
+
+  template <class St>
+  void initialize(St&) {}
+
+  template <class St>
+  void update(St& s, typename St::S dt) {
+    using S = typename St::S;
+    constexpr int D = St::D;
+    using B = typename St::boundary_type;
+    using boundary::Use;
+    auto& P = s.particles;
+    const auto c = s.context();
+    const auto n = P.size();
+    const S n0 = s.reference.n0, rho = s.eos.density();
+    const auto& kind = P.kind;
+
+    // n* of every fluid and wall particle, and which of them are unknowns.
+    const auto counted = boundary::participants<B, Use::number_density>(kind);
+    const auto solved = [&](std::size_t i) { return solves(kind[i]) && B::takes_part(Use::pressure_poisson, kind[i]); };
+    operators::for_each_target(n, solved, [&](std::size_t i) {
+      operators::NumberDensitySum<S> ns;
+      c.for_each_pair(i, counted, ns);
+      P.n[static_cast<Eigen::Index>(i)] = ns.sum;
+    });
+    // One row per particle of a solved kind (a fixed size between steps, so the
+    // storage is reused); rows of particles that are not unknowns this step
+    // (free surface, dry walls) are identity rows with p = 0.
+    unknown_.assign(n, -1);
+    rows_.clear();
+    active_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!solved(i)) continue;
+      bool active = !s.free_surface.is_surface(P.n[static_cast<Eigen::Index>(i)], n0);
+      if (active && kind[i] != Kind::Fluid) {  // a wall takes part only next to the water
+        bool wet = false;
+        c.for_each_within(i, c.w.radius(), [&](std::size_t j) { return kind[j] == Kind::Fluid; },
+                          [&](Index, const auto&, S) { wet = true; });
+        active = wet;
+      }
+      unknown_[i] = static_cast<long>(rows_.size());
+      rows_.push_back(static_cast<Index>(i));
+      active_.push_back(active);
+      if (!active) P.p[static_cast<Eigen::Index>(i)] = 0;
+    }
+    const auto m = static_cast<Eigen::Index>(rows_.size());
+    if (m == 0) return;
+
+    // Matrix rows: count, then fill (sorted columns), in parallel.
+    const auto poisson = boundary::participants<B, Use::pressure_poisson>(kind);
+    const auto coupled = [&](std::size_t j) { return unknown_[j] >= 0 && active_[std::size_t(unknown_[j])]; };
+    const double half_lap = double(s.reference.lambda * n0) / double(2 * D);
+    const double diag_extra = half_lap * double(rho) * prm.compressibility / double(dt * dt);
+    const double gamma = prm.relaxation;
+    count_.assign(static_cast<std::size_t>(m) + 1, 0);
+    operators::for_each_target(static_cast<std::size_t>(m), operators::All{}, [&](std::size_t k) {
+      int cnt = 1;
+      if (active_[k]) c.for_each_pair(rows_[k], poisson, [&](const auto& p) { cnt += coupled(p.j); });
+      count_[k + 1] = cnt;
+    });
+    for (std::size_t k = 0; k < static_cast<std::size_t>(m); ++k) count_[k + 1] += count_[k];
+    if (A_.rows() != m) A_.resize(m, m);
+    A_.resizeNonZeros(count_.back());
+    std::copy(count_.begin(), count_.end(), A_.outerIndexPtr());
+    b_.resize(m);
+    x_.resize(m);
+    const auto divergence_take = boundary::participants<B, Use::velocity_gradient>(kind);
+    const S gscale = operators::gradient_scale<D>(n0);
+    operators::for_each_target(static_cast<std::size_t>(m), operators::All{}, [&](std::size_t k) {
+      const std::size_t i = rows_[k];
+      const auto ii = static_cast<Eigen::Index>(i);
+      const auto kk = static_cast<Eigen::Index>(k);
+      int* inner = A_.innerIndexPtr() + count_[k];
+      double* value = A_.valuePtr() + count_[k];
+      if (!active_[k]) {  // p = 0
+        inner[0] = int(k);
+        value[0] = 1;
+        b_[kk] = 0;
+        x_[kk] = 0;
+        return;
+      }
+      thread_local std::vector<std::pair<int, double>> entries;
+      entries.clear();
+      double diag = diag_extra;
+      c.for_each_pair(i, poisson, [&](const auto& p) {
+        diag += double(p.w);
+        if (coupled(p.j)) entries.emplace_back(int(unknown_[p.j]), -double(p.w));
+      });
+      entries.emplace_back(int(k), diag);
+      std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (std::size_t e = 0; e < entries.size(); ++e) {
+        inner[e] = entries[e].first;
+        value[e] = entries[e].second;
+      }
+      operators::DivergenceSum<D, S> div(P.u, i);
+      c.for_each_pair(i, divergence_take, div);
+      const double rhs = (1 - gamma) * double(rho) / double(dt) * double(gscale * div.sum) -
+                         gamma * double(rho) / double(dt * dt) * double(P.n[ii] - n0) / double(n0);
+      b_[kk] = -half_lap * rhs;
+      x_[kk] = double(P.p[ii]);  // warm start
+    });
+    last_unknowns_ = static_cast<long>(std::count(active_.begin(), active_.end(), true));
+
+    cg_.setTolerance(prm.tolerance);
+    cg_.setMaxIterations(prm.max_iterations);
+    cg_.compute(A_);
+    x_ = cg_.solveWithGuess(b_, x_);
+    const long it = static_cast<long>(cg_.iterations());
+    last_iterations_ = it;
+    last_residual_ = double(cg_.error());
+    total_iterations_ += it;
+    max_iterations_seen_ = std::max(max_iterations_seen_, it);
+    ++solves_;
+    if (cg_.info() != Eigen::Success) {
+      std::ostringstream msg;
+      msg << "pressure Poisson equation not solved at step " << s.step << ", t = " << s.time << " s: " << it
+          << " conjugate-gradient iterations (cap " << prm.max_iterations << ") left the relative residual at "
+          << cg_.error() << " > tolerance " << prm.tolerance << " (" << last_unknowns_ << " unknowns)";
+      throw SimulationError(msg.str());
+    }
+    const bool clamp = !prm.keep_negative_pressure;
+    operators::for_each_target(static_cast<std::size_t>(m), operators::All{}, [&](std::size_t k) {
+      const S p = S(x_[static_cast<Eigen::Index>(k)]);
+      P.p[static_cast<Eigen::Index>(rows_[k])] = clamp && p < 0 ? S(0) : p;
+    });
+  }
+
+  /// Iterations and residuals of the solves so far (run.json, progress).
+  [[nodiscard]] long solves_done() const noexcept { return solves_; }
+  [[nodiscard]] double mean_iterations() const noexcept { return solves_ ? double(total_iterations_) / solves_ : 0; }
+  [[nodiscard]] long max_iterations_used() const noexcept { return max_iterations_seen_; }
+  [[nodiscard]] long last_iterations() const noexcept { return last_iterations_; }
+  [[nodiscard]] double last_residual() const noexcept { return last_residual_; }
+  [[nodiscard]] long last_unknowns() const noexcept { return last_unknowns_; }
+  /// The matrix of the last step (one row per fluid or wall particle, in
+  /// particle order; identity rows for those held at p = 0), for tests.
+  [[nodiscard]] const Eigen::SparseMatrix<double, Eigen::RowMajor, int>& matrix() const noexcept { return A_; }
+  [[nodiscard]] const std::vector<Index>& rows() const noexcept { return rows_; }
+  [[nodiscard]] bool row_is_unknown(std::size_t k) const noexcept { return active_[k]; }
+
+  parameters prm;
+
+ private:
+  std::vector<long> unknown_;
+  std::vector<Index> rows_;
+  std::vector<bool> active_;
+  std::vector<int> count_;
+  Eigen::SparseMatrix<double, Eigen::RowMajor, int> A_;
+  Eigen::VectorXd b_, x_;
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double, Eigen::RowMajor, int>, Eigen::Lower | Eigen::Upper,
+                           Eigen::DiagonalPreconditioner<double>>
+      cg_;
+  long solves_ = 0, total_iterations_ = 0, max_iterations_seen_ = 0, last_iterations_ = 0, last_unknowns_ = 0;
+  double last_residual_ = 0;
+};
+
+}  // namespace mps::pressure

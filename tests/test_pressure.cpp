@@ -1,0 +1,141 @@
+// The semi-implicit (pressure Poisson) scheme: the assembled matrix is the MPS
+// Laplacian (exact for a quadratic field on the lattice), symmetric and
+// positive definite, its solve reaches the set tolerance, still water holds
+// its hydrostatic pressure, and a solve that cannot converge stops the run
+// with the documented error.
+#include <catch2/catch.hpp>
+
+#include <Eigen/Dense>
+#include <Eigen/IterativeLinearSolvers>
+
+#include <cmath>
+
+#include "mps/mps.hpp"
+
+namespace {
+
+using Model = mps::semi_implicit_model<2>;
+
+mps::Solver<Model> still_tank(double l0, double compressibility = 1e-9, int max_iterations = 2000) {
+  const mps::geometry::DamBreak<double> tank{.tank_length = 0.4, .tank_height = 0.36, .column_length = 0.4,
+                                             .column_height = 0.3};
+  mps::Parameters<Model> p;
+  p.spacing = l0;
+  p.pressure.compressibility = compressibility;
+  p.pressure.max_iterations = max_iterations;
+  auto particles = tank.prepare(p);
+  return mps::Solver<Model>(std::move(particles), p);
+}
+
+}  // namespace
+
+TEST_CASE("PPE matrix: the MPS Laplacian, exact for |x|^2 on interior rows, symmetric positive definite",
+          "[pressure][implicit]") {
+  const double l0 = 0.02, dt = 1e-3;
+  auto sim = still_tank(l0, 0.0);  // no compressibility term: the rows are the Laplacian alone
+  auto& s = sim.state();
+  s.pressure.update(s, dt);
+  const auto& A = s.pressure.matrix();
+  const auto& rows = s.pressure.rows();
+  REQUIRE(A.rows() == Eigen::Index(rows.size()));
+  const auto& P = s.particles;
+  // q = |x|^2: sum_j w_ij (q_i - q_j) = -(lambda n0 / 2d) <lap q> = -(lambda n0 / 2d) 2d = -lambda n0 for a
+  // row whose whole support is unknowns (interior fluid, away from surface and walls).
+  Eigen::VectorXd q(A.rows());
+  for (Eigen::Index k = 0; k < A.rows(); ++k) q[k] = P.x.col(rows[std::size_t(k)]).squaredNorm();
+  const Eigen::VectorXd Aq = A * q;
+  const double re = s.kernel.radius();
+  int interior = 0;
+  for (Eigen::Index k = 0; k < A.rows(); ++k) {
+    const auto x = P.x.col(rows[std::size_t(k)]);
+    if (P.kind[rows[std::size_t(k)]] != mps::Kind::Fluid || x[0] < re || x[0] > 0.4 - re || x[1] < re ||
+        x[1] > 0.3 - re - 3 * l0)  // a free-surface neighbour is a Dirichlet node
+      continue;
+    ++interior;
+    CHECK(Aq[k] == Approx(-s.reference.lambda * s.reference.n0).epsilon(1e-10));
+  }
+  CHECK(interior > 20);
+  // Symmetric to the last bit (w_ij = w_ji), positive diagonal, diagonally
+  // dominant, and definite (smallest eigenvalue > 0: CG applies).
+  const Eigen::SparseMatrix<double> At = A.transpose();
+  CHECK((Eigen::SparseMatrix<double>(A) - At).norm() == 0.0);
+  for (Eigen::Index k = 0; k < A.rows(); ++k) {
+    double diag = 0, off = 0;
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor, int>::InnerIterator it(A, k); it; ++it)
+      (it.col() == k ? diag : off) += std::abs(it.value());
+    CHECK(diag > 0);
+    CHECK(off <= diag * (1 + 1e-12));
+  }
+  const Eigen::MatrixXd dense = Eigen::MatrixXd(Eigen::SparseMatrix<double>(A));
+  const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(dense, Eigen::EigenvaluesOnly).eigenvalues()[0];
+  INFO("smallest eigenvalue " << smallest << ", " << A.rows() << " rows");
+  CHECK(smallest > 0);
+}
+
+TEST_CASE("PPE solve: a Poisson problem with a known solution is solved to the set tolerance", "[pressure][implicit]") {
+  auto sim = still_tank(0.02);
+  auto& s = sim.state();
+  s.pressure.update(s, 1e-3);
+  const auto& A = s.pressure.matrix();
+  Eigen::VectorXd exact(A.rows());
+  for (Eigen::Index k = 0; k < A.rows(); ++k) exact[k] = 1000 + 37.0 * std::sin(0.37 * double(k));
+  const Eigen::VectorXd b = A * exact;
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double, Eigen::RowMajor, int>, Eigen::Lower | Eigen::Upper,
+                           Eigen::DiagonalPreconditioner<double>>
+      cg(A);
+  cg.setTolerance(s.pressure.prm.tolerance);
+  const Eigen::VectorXd x = cg.solve(b);
+  REQUIRE(cg.info() == Eigen::Success);
+  CHECK((A * x - b).norm() / b.norm() <= s.pressure.prm.tolerance);
+  CHECK((x - exact).norm() / exact.norm() < 1e-5);
+}
+
+TEST_CASE("semi-implicit MPS: still water holds the hydrostatic pressure from the first step", "[pressure][implicit]") {
+  // 1 m x 0.5 m at l0 = 0.02 m, C = 0.1. Targets: bed-row pressure over
+  // t in [0.5, 1] s within 2 % of rho g (H - l0/2) (the row's depth), its
+  // standard deviation within 3 % of rho g H.
+  const double H = 0.5, l0 = 0.02, rho_g = 1000 * 9.81;
+  const mps::geometry::DamBreak<double> tank{.tank_length = 1.0, .tank_height = 0.6, .column_length = 1.0,
+                                             .column_height = H};
+  mps::Parameters<Model> p;
+  p.spacing = l0;
+  p.integrator.courant = 0.1;
+  auto particles = tank.prepare(p);
+  mps::Solver<Model> sim(std::move(particles), p);
+  double sum = 0, sum2 = 0, first = 0;
+  long n = 0;
+  auto bed_pressure = [&](const auto& s) {
+    const auto& P = s.particles();
+    double bed = 0;
+    int count = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] == mps::Kind::Fluid && P.x(1, Eigen::Index(i)) < l0) bed += P.p[Eigen::Index(i)], ++count;
+    return bed / count;
+  };
+  sim.every(0, [&](const auto& s) {
+    if (s.steps() == 1) first = bed_pressure(s);
+  });
+  sim.every(0.01, [&](const auto& s) {
+    if (s.time() < 0.5) return;
+    const double bed = bed_pressure(s);
+    sum += bed, sum2 += bed * bed, ++n;
+  });
+  sim.run_until(1.0);
+  const double mean = sum / double(n), std = std::sqrt(std::max(0.0, sum2 / double(n) - mean * mean));
+  INFO("bed pressure mean " << mean << " Pa, std " << std << " Pa, first step " << first << " Pa; rho g (H - l0/2) = "
+                            << rho_g * (H - l0 / 2) << " Pa; " << sim.steps() << " steps, "
+                            << sim.state().pressure.mean_iterations() << " CG iterations per step");
+  CHECK(std::abs(mean - rho_g * (H - l0 / 2)) < 0.02 * rho_g * H);
+  CHECK(std < 0.03 * rho_g * H);
+  CHECK(std::abs(first - rho_g * (H - l0 / 2)) < 0.05 * rho_g * H);  // no ringing start: hydrostatic at once
+  CHECK(sim.steps() < 300);  // the flow-speed step: ~100 x fewer steps than WC-MPS's sound-speed step
+  CHECK(sim.particles().count(mps::Kind::Fluid) == sim.initial_fluid_count());
+}
+
+TEST_CASE("semi-implicit MPS: a solve that cannot converge stops the run, naming iterations and residual",
+          "[pressure][implicit]") {
+  auto sim = still_tank(0.02, 1e-9, 1);
+  CHECK_THROWS_WITH(sim.step(), Catch::Contains("pressure Poisson equation not solved at step 0") &&
+                                    Catch::Contains("1 conjugate-gradient iterations (cap 1)") &&
+                                    Catch::Contains("relative residual"));
+}
