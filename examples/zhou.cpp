@@ -5,7 +5,8 @@
 //
 //   zhou --out out/zhou --dx 0.01 --end-time 4
 //
-// probes.csv: t_s, H1_m, H2_m, P1_Pa.
+// probes.csv: t_s, H1_m, H2_m, P1_Pa (wall-particle mean over the face),
+// P1_face_Pa, P1_point_0.12m_Pa, P1_band_Pa (fluid pressure interpolated on the face).
 
 #include "common/dam_break_case.hpp"
 
@@ -19,6 +20,10 @@ int main(int argc, char** argv) {
   c.sensors = {0.160};
   c.sensor_names = {"P1_Pa"};
   c.sensor_diameter = 0.09;
+  // The same P1 measured like the experiment (fluid pressure interpolated on
+  // the wall face): the data file's face, a point at 0.12 m = 0.2 H, and a
+  // 90 mm band ending at 0.16 m.
+  c.face_sensors = {{"P1_face_Pa", 0.115, 0.205}, {"P1_point_0.12m_Pa", 0.12, 0.12}, {"P1_band_Pa", 0.07, 0.16}};
   c.front = false;
   c.default_probe_every = 0.001;
   setup.add_flags(cli);

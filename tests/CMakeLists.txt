@@ -88,7 +88,7 @@ if(MPS_PVBATCH AND MPS_XVFB_RUN)
   add_test(NAME hydrostatic_vtu_paraview_render
     COMMAND ${MPS_XVFB_RUN} -a ${MPS_PVBATCH} ${PROJECT_SOURCE_DIR}/tools/render_frame.py
             ${_out}/hydrostatic_vtu/frames.pvd ${_out}/hydrostatic_vtu/paraview.png)
-  set_tests_properties(hydrostatic_vtu_paraview_render PROPERTIES FIXTURES_REQUIRED hydrostatic_vtu LABELS io)
+  set_tests_properties(hydrostatic_vtu_paraview_render PROPERTIES FIXTURES_REQUIRED hydrostatic_vtu LABELS io RUN_SERIAL TRUE)
 endif()
 
 foreach(example hydrostatic martin_moyce dam_break zhou)

@@ -181,3 +181,37 @@ TEST_CASE("pair visits stop at the kernel radius although the list holds a skin"
     CHECK(a == b);
   }
 }
+
+#include "mps/core/particles.hpp"
+#include "mps/geometry/lattice.hpp"
+#include "mps/probes/pressure_sensor.hpp"
+
+TEST_CASE("pressure sensor: exact for a linear pressure field, on a one-sided wall face too", "[probes]") {
+  // Fluid on a lattice to the left of a wall face at x = 0.2 m, with the
+  // pressure p = 1000 + 2000 x - 9810 y (a hydrostatic field with a tilt).
+  const double l0 = 0.01;
+  const Cubic<double> w(3.1 * l0);
+  const auto ref = mps::kernels::lattice_reference<2>(w, l0);
+  mps::Particles<2> P;
+  P.add(mps::geometry::fill_box<2, double>(mps::Vec<2>(0, 0), mps::Vec<2>(0.2, 0.3), l0), mps::Kind::Fluid);
+  for (Eigen::Index i = 0; i < P.x.cols(); ++i) P.p[i] = 1000 + 2000 * P.x(0, i) - 9810 * P.x(1, i);
+  auto exact = [](double x, double y) { return 1000 + 2000 * x - 9810 * y; };
+  std::vector<mps::Index> all(P.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = mps::Index(i);
+  for (double y : {0.05, 0.12, 0.2}) {
+    const mps::Vec<2> face(0.2, y), inside(0.1, y);
+    CHECK(mps::probes::interpolated_pressure(P, w, face, ref.n0, all) == Approx(exact(0.2, y)).epsilon(1e-10));
+    CHECK(mps::probes::interpolated_pressure(P, w, inside, ref.n0, all) == Approx(exact(0.1, y)).epsilon(1e-10));
+  }
+  // A face: the mean of a linear field over the segment is its value at the middle.
+  const double face = mps::probes::face_pressure(P, w, mps::Vec<2>(0.2, 0.115), mps::Vec<2>(0.2, 0.205), l0, ref.n0);
+  CHECK(face == Approx(exact(0.2, 0.16)).epsilon(1e-10));
+  // Dry: no fluid within re reads 0; the plain wall-particle mean is not exact (the test can fail).
+  CHECK(mps::probes::interpolated_pressure(P, w, mps::Vec<2>(0.5, 0.1), ref.n0, all) == 0.0);
+  double shepard = 0, sw = 0;
+  for (Eigen::Index i = 0; i < P.x.cols(); ++i) {
+    const double wi = w((P.x.col(i) - mps::Vec<2>(0.2, 0.12)).norm());
+    shepard += wi * P.p[i], sw += wi;
+  }
+  CHECK(std::abs(shepard / sw - exact(0.2, 0.12)) > 10.0);
+}

@@ -12,6 +12,9 @@
 //    columns), mps::probes::water_level.
 //  - pressure sensor: mean pressure of the downstream wall's first-layer
 //    particles whose centres lie on the sensor face, |y - y_c| <= D/2.
+//  - face sensor: the fluid pressure interpolated on the downstream wall's
+//    inner face from y0 to y1 and averaged over it
+//    (mps::probes::face_pressure; a point when y0 = y1).
 // profiles.csv (when profile times are set): t_s, x_m, eta_m, the water level
 // in strips of width 2 l0 along the tank.
 // velocity_profiles.csv (when stations are set): t_s, x_m, y_m, u_m_s, v_m_s,
@@ -33,6 +36,11 @@ struct DamBreakCase {
   std::vector<double> sensors;              ///< sensor centre heights [m] on the downstream wall
   std::vector<std::string> sensor_names;    ///< column names; default pressure<k>_Pa
   double sensor_diameter = 0.09;            ///< [m]
+  struct FaceSensor {
+    std::string name;  ///< column name, with the unit (_Pa)
+    double y0, y1;     ///< [m] on the downstream wall's inner face
+  };
+  std::vector<FaceSensor> face_sensors;
   bool front = true;                        ///< write front_m
   double profile_every = 0;                 ///< free-surface profiles every this [s] (0: none)
   std::vector<double> profile_times;        ///< and/or at these times [s]
@@ -96,6 +104,7 @@ int run_dam_break(const std::string& name, const DamBreakCase& c, Params& prm, c
     cols.push_back(k < c.gauge_names.size() ? c.gauge_names[k] : "gauge" + std::to_string(k + 1) + "_m");
   for (std::size_t k = 0; k < c.sensors.size(); ++k)
     cols.push_back(k < c.sensor_names.size() ? c.sensor_names[k] : "pressure" + std::to_string(k + 1) + "_Pa");
+  for (const auto& f : c.face_sensors) cols.push_back(f.name);
 
   const double h1 = dam.downstream_depth;
   const double bore_level = h1 + std::max(3 * l0, 0.25 * (dam.column_height - h1));
@@ -114,6 +123,9 @@ int run_dam_break(const std::string& name, const DamBreakCase& c, Params& prm, c
       row.push_back(mps::probes::mean_pressure(s.particles(), mps::Vec<2>(dam.tank_length, y - c.sensor_diameter / 2),
                                                mps::Vec<2>(dam.tank_length + l0, y + c.sensor_diameter / 2),
                                                mps::Kind::Wall));
+    for (const auto& f : c.face_sensors)
+      row.push_back(mps::probes::face_pressure(s.particles(), s.state().kernel, mps::Vec<2>(dam.tank_length, f.y0),
+                                               mps::Vec<2>(dam.tank_length, f.y1), l0, s.reference().n0));
     return row;
   }, c.default_probe_every);
 

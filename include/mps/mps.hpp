@@ -60,6 +60,7 @@
 #include "mps/io/vtu.hpp"
 
 #include "mps/probes/mean_pressure.hpp"
+#include "mps/probes/pressure_sensor.hpp"
 #include "mps/probes/surge_front.hpp"
 #include "mps/probes/water_level.hpp"
 

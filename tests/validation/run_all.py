@@ -340,16 +340,28 @@ if "implicit" in only:
             m = (t >= 0) & (t <= min(1.3, p["t_s"][-1]))
             row(side, "%s Zhou %s RMS error, t <= 1.3 s [m]" % (scheme, gname),
                 mpsval.rms_error(p["t_s"], p[gname + "_m"], t[m], gd["h_m"][m]), r)
-        ps, ts = p["P1_Pa"] / (RHO * G * 0.6), p["t_s"] * math.sqrt(G / 0.6)
+        ts = p["t_s"] * math.sqrt(G / 0.6)
         dt_probe = float(np.median(np.diff(p["t_s"])))
-        k = max(1, int(round(0.02 / dt_probe)))
-        smooth = np.convolve(ps, np.ones(k) / k, mode="same")
-        sel = (ts >= 3.2) & (ts <= 5)
-        if sel.any():
-            row(side, "%s Zhou P1 noise / rho g H (wall-particle sensor)" % scheme,
-                float(np.sqrt(np.mean((ps[sel] - smooth[sel]) ** 2))), r,
-                "RMS of raw minus its 20 ms moving average, t* in [3.2, 5]")
-            row(side, "%s Zhou P1 mean / rho g H, t* in [3.2, 5]" % scheme, float(ps[sel].mean()), r)
+        for col, label in (("P1_Pa", "wall-particle mean"), ("P1_face_Pa", "face 0.115-0.205 m"),
+                           ("P1_point_0.12m_Pa", "point at 0.12 m"), ("P1_band_Pa", "band 0.07-0.16 m")):
+            if col not in p:
+                continue
+            ps = p[col] / (RHO * G * 0.6)
+            k20, k5 = max(1, int(round(0.02 / dt_probe))), max(1, int(round(0.005 / dt_probe)))
+            smooth = np.convolve(ps, np.ones(k20) / k20, mode="same")
+            ma5 = np.convolve(ps, np.ones(k5) / k5, mode="same")
+            sel = (ts >= 3.2) & (ts <= 5)
+            first = (ts >= 2.3) & (ts <= 3.5)
+            if sel.any():
+                row(side, "%s Zhou P1 noise / rho g H, %s" % (scheme, label),
+                    float(np.sqrt(np.mean((ps[sel] - smooth[sel]) ** 2))), r,
+                    "RMS of raw minus its 20 ms moving average, t* in [3.2, 5]")
+                row(side, "%s Zhou P1 mean / rho g H, %s" % (scheme, label), float(ps[sel].mean()), r,
+                    "t* in [3.2, 5] (Buchner 2002: 0.545)")
+            if first.any():
+                kmax = int(np.argmax(np.where(first, ma5, -np.inf)))
+                row(side, "%s Zhou P1 first peak / rho g H, %s" % (scheme, label), float(ma5[kmax]), r,
+                    "max of the 5 ms moving average, t* in [2.3, 3.5], at t* = %.2f (measured 0.69)" % ts[kmax])
         row(side, "%s steps (Zhou)" % scheme, r["steps"], r)
         if "pressure_solver" in r:
             row(side, "%s CG iterations per step, mean / max (Zhou)" % scheme,

@@ -1,0 +1,94 @@
+#pragma once
+// A pressure sensor measured like the experiment: the reading of a face (a
+// segment in 2D) is the mean, over points spaced at most l0/2 along it, of the
+// fluid pressure interpolated at each point. The interpolation is the
+// kernel-weighted, normalised linear fit of the fluid particles within re (a
+// moving-least-squares estimate with a linear basis; Belytschko et al. 1996):
+//   minimise sum_f w(|x_f - x|) (p_f - a - b.(x_f - x))^2,   p(x) = a,
+// which is exact for a linear pressure field even where the support is
+// one-sided, as it is on a wall. Where the fit is ill-posed (fewer than D + 1
+// fluid particles, or a near-singular moment matrix) it falls back to the
+// Shepard mean sum w p / sum w. The estimate is bounded by the smallest and
+// largest pressure of the particles it comes from (a limiter, as in slope-
+// limited reconstructions): a linear field stays exact where the support
+// spans the point's value, and a noisy field near the free surface cannot
+// read below the fluid's own pressures (never negative when they are clamped
+// at 0). A point whose fluid weight sum w is below
+// dry_fraction n0 is dry and reads 0. Samples come from the solver's state,
+// so a sensor reads at the probe interval (1 ms for the Zhou case).
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "mps/core/particles.hpp"
+#include "mps/kernels/concept.hpp"
+
+namespace mps::probes {
+
+/// Interpolated fluid pressure [Pa] at x from the fluid particles listed in
+/// `near` (indices; e.g. those within re of the sensor), 0 if dry.
+template <int D, std::floating_point S, kernels::Kernel K>
+[[nodiscard]] S interpolated_pressure(const Particles<D, S>& P, const K& w, const Vec<D, S>& x, S n0,
+                                      const std::vector<Index>& near, S dry_fraction = S(0.05)) {
+  using M = Eigen::Matrix<S, D + 1, D + 1>;
+  using V = Eigen::Matrix<S, D + 1, 1>;
+  const S re = w.radius();
+  M A = M::Zero();  // moments of the basis (1, r/re): dimensionless
+  V b = V::Zero();
+  S sum_w = 0, sum_wp = 0;
+  S p_min = std::numeric_limits<S>::infinity(), p_max = -p_min;
+  int count = 0;
+  for (const Index f : near) {
+    const Vec<D, S> r = P.x.col(f) - x;
+    const S wf = w(r.norm());
+    if (wf <= S(0)) continue;
+    V basis;
+    basis[0] = 1;
+    basis.template tail<D>() = r / re;
+    A.noalias() += wf * basis * basis.transpose();
+    b += (wf * P.p[f]) * basis;
+    sum_w += wf;
+    sum_wp += wf * P.p[f];
+    p_min = std::min(p_min, P.p[f]);
+    p_max = std::max(p_max, P.p[f]);
+    ++count;
+  }
+  if (sum_w < dry_fraction * n0) return S(0);
+  if (count > D) {
+    const Eigen::LDLT<M> ldlt(A / sum_w);
+    if (ldlt.info() == Eigen::Success && ldlt.vectorD().minCoeff() > S(1e-4)) {  // not near-collinear
+      const V c = ldlt.solve(b / sum_w);
+      if (std::isfinite(c[0])) return std::clamp(c[0], p_min, p_max);
+    }
+  }
+  return sum_wp / sum_w;
+}
+
+/// Mean interpolated fluid pressure [Pa] over the face from a to b (a point
+/// sensor when a == b), at points spaced at most l0/2.
+template <int D, std::floating_point S, kernels::Kernel K>
+[[nodiscard]] S face_pressure(const Particles<D, S>& P, const K& w, const Vec<D, S>& a, const Vec<D, S>& b, S l0, S n0) {
+  const S length = (b - a).norm();
+  const int points = length > 0 ? static_cast<int>(std::ceil(length / (l0 / 2))) + 1 : 1;
+  // The fluid particles within re of the face's box, once per reading.
+  const S re = w.radius();
+  const Vec<D, S> lo = a.cwiseMin(b).array() - re, hi = a.cwiseMax(b).array() + re;
+  std::vector<Index> near;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::Fluid) continue;
+    const auto xi = P.x.col(static_cast<Eigen::Index>(i));
+    if ((xi.array() >= lo.array()).all() && (xi.array() <= hi.array()).all()) near.push_back(static_cast<Index>(i));
+  }
+  S sum = 0;
+  for (int k = 0; k < points; ++k) {
+    const S t = points > 1 ? S(k) / S(points - 1) : S(0);
+    sum += interpolated_pressure(P, w, Vec<D, S>(a + t * (b - a)), n0, near);
+  }
+  return sum / S(points);
+}
+
+}  // namespace mps::probes
