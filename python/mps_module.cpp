@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "mps/mps.hpp"
@@ -20,9 +21,9 @@ namespace py = pybind11;
 
 namespace {
 
-using Model = mps::model<2>;
-using Params = mps::Parameters<Model>;
-using Sim = mps::Solver<Model>;
+using WcParams = mps::Parameters<mps::model<2>>;
+using ImplicitParams = mps::Parameters<mps::semi_implicit_model<2>>;
+using AnyParams = std::variant<WcParams, ImplicitParams>;
 using Dam = mps::geometry::DamBreak<double>;
 
 // Every described parameter as "slot.key" -> pointer, for dict-like access.
@@ -33,6 +34,7 @@ struct Field {
   bool* flag = nullptr;
 };
 
+template <class Params>
 std::map<std::string, Field> fields(Params& p) {
   std::map<std::string, Field> out;
   p.for_each_part([&](std::string_view slot, std::string_view, auto& part) {
@@ -52,13 +54,23 @@ std::map<std::string, Field> fields(Params& p) {
 }
 
 struct PyParameters {
-  Params p;
-  explicit PyParameters(const std::string& scheme) {
-    if (scheme != "wc-mps")
-      throw mps::InvalidArgument("scheme '" + scheme + "' is not available from Python yet; this module has: wc-mps");
+  AnyParams p;
+  std::string scheme;
+  explicit PyParameters(const std::string& name) : scheme(name) {
+    if (name == "implicit-mps")
+      p = ImplicitParams{};
+    else if (name != "wc-mps")
+      throw mps::InvalidArgument("scheme '" + name + "' is not available; this module has: wc-mps, implicit-mps");
+  }
+  template <class F>
+  decltype(auto) visit(F&& f) {
+    return std::visit(std::forward<F>(f), p);
+  }
+  std::map<std::string, Field> all() {
+    return visit([](auto& q) { return fields(q); });
   }
   py::object get(const std::string& key) {
-    auto all = fields(p);
+    auto all = this->all();
     const auto it = all.find(key);
     if (it == all.end()) throw py::key_error("no parameter '" + key + "'; see Parameters.keys()");
     const auto& f = it->second;
@@ -67,7 +79,7 @@ struct PyParameters {
     return py::float_(*f.number);
   }
   void set(const std::string& key, py::object value) {
-    auto all = fields(p);
+    auto all = this->all();
     const auto it = all.find(key);
     if (it == all.end()) throw py::key_error("no parameter '" + key + "'; see Parameters.keys()");
     auto& f = it->second;
@@ -80,25 +92,32 @@ struct PyParameters {
   }
   std::vector<std::string> keys() {
     std::vector<std::string> k;
-    for (const auto& [key, f] : fields(p)) k.push_back(key);
+    for (const auto& [key, f] : all()) k.push_back(key);
     return k;
   }
 };
 
-// Owns the solver and the frame series written from Python.
+// Owns the solver (of the chosen scheme) and the frame series written from Python.
 struct PySolver {
-  std::unique_ptr<Sim> sim;
+  std::variant<std::unique_ptr<mps::Solver<mps::model<2>>>, std::unique_ptr<mps::Solver<mps::semi_implicit_model<2>>>> sim;
   std::map<std::string, std::unique_ptr<mps::io::VtuSeries>> series;
 
   PySolver(const Dam& dam, PyParameters& prm) {
-    Params p = prm.p;
-    auto particles = dam.prepare(p);
-    sim = std::make_unique<Sim>(std::move(particles), p, dam.moving_walls());
-    // Ctrl-C: Python's handler only sets a flag; this runs it after each step
-    // and ends the run with KeyboardInterrupt, the state complete.
-    sim->every(0, [](const Sim&) {
-      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    prm.visit([&](auto q) {
+      using Sim = mps::Solver<typename decltype(q)::model_type>;
+      auto particles = dam.prepare(q);
+      auto made = std::make_unique<Sim>(std::move(particles), q, dam.moving_walls());
+      // Ctrl-C: Python's handler only sets a flag; this runs it after each step
+      // and ends the run with KeyboardInterrupt, the state complete.
+      made->every(0, [](const Sim&) {
+        if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      });
+      sim = std::move(made);
     });
+  }
+  template <class F>
+  decltype(auto) with(F&& f) const {
+    return std::visit([&](const auto& s) -> decltype(auto) { return f(*s); }, sim);
   }
 
   template <class T>
@@ -114,7 +133,7 @@ struct PySolver {
 PYBIND11_MODULE(mps, m) {
   m.doc() = "mps: the Moving Particle Semi-implicit method (WC-MPS), Python bindings of the C++ library";
   m.attr("__version__") = mps::version_string;
-  m.attr("schemes") = std::vector<std::string>{"wc-mps"};
+  m.attr("schemes") = std::vector<std::string>{"wc-mps", "implicit-mps"};
   static py::exception<mps::SimulationError> simulation_error(m, "SimulationError", PyExc_RuntimeError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
@@ -147,18 +166,20 @@ PYBIND11_MODULE(mps, m) {
                            "Every parameter of the model (SI units): p.spacing, or p['slot.key'] for a component's")
       .def(py::init<const std::string&>(), py::arg("scheme") = "wc-mps")
       .def_property(
-          "spacing", [](const PyParameters& p) { return p.p.spacing; },
-          [](PyParameters& p, double v) { p.p.spacing = v; }, "initial particle spacing l0 [m]")
+          "spacing", [](PyParameters& p) { return p.visit([](auto& q) { return double(q.spacing); }); },
+          [](PyParameters& p, double v) { p.visit([&](auto& q) { q.spacing = v; }); }, "initial particle spacing l0 [m]")
       .def_property(
-          "re_over_l0", [](const PyParameters& p) { return p.p.re_over_l0; },
-          [](PyParameters& p, double v) { p.p.re_over_l0 = v; }, "kernel effective radius / l0")
+          "re_over_l0", [](PyParameters& p) { return p.visit([](auto& q) { return double(q.re_over_l0); }); },
+          [](PyParameters& p, double v) { p.visit([&](auto& q) { q.re_over_l0 = v; }); }, "kernel effective radius / l0")
       .def_property(
-          "gravity", [](const PyParameters& p) { return std::vector<double>{p.p.gravity[0], p.p.gravity[1]}; },
+          "gravity",
+          [](PyParameters& p) { return p.visit([](auto& q) { return std::vector<double>{q.gravity[0], q.gravity[1]}; }); },
           [](PyParameters& p, std::vector<double> g) {
             if (g.size() != 2) throw mps::InvalidArgument("gravity needs 2 components [m/s^2]");
-            p.p.gravity = mps::Vec<2>(g[0], g[1]);
+            p.visit([&](auto& q) { q.gravity = mps::Vec<2>(g[0], g[1]); });
           },
           "gravity [m/s^2]")
+      .def_readonly("scheme", &PyParameters::scheme)
       .def("keys", &PyParameters::keys, "the 'slot.key' names of every parameter")
       .def("__getitem__", &PyParameters::get)
       .def("__setitem__", &PyParameters::set)
@@ -168,24 +189,48 @@ PYBIND11_MODULE(mps, m) {
         return d;
       });
 
-  py::class_<PySolver>(m, "Solver", "The WC-MPS solver on a dam break; particle fields are read-only NumPy views")
+  py::class_<PySolver>(m, "Solver",
+                       "The solver (the parameters' scheme) on a dam break; particle fields are read-only NumPy views")
       .def(py::init<const Dam&, PyParameters&>(), py::arg("dam"), py::arg("parameters"))
-      .def_property_readonly("time", [](const PySolver& s) { return s.sim->time(); }, "simulated time [s]")
-      .def_property_readonly("steps", [](const PySolver& s) { return s.sim->steps(); })
-      .def_property_readonly("dt", [](const PySolver& s) { return s.sim->dt(); }, "last time step [s]")
-      .def_property_readonly("n0", [](const PySolver& s) { return s.sim->reference().n0; })
-      .def_property_readonly("spacing", [](const PySolver& s) { return s.sim->parameters().spacing; })
-      .def_property_readonly("components", [](const PySolver&) {
-        py::dict d;
-        for (const auto& [slot, name] : Sim::components()) d[py::str(slot)] = name;
-        return d;
-      })
-      .def_property_readonly("warnings", [](const PySolver& s) { return s.sim->warnings(); })
+      .def_property_readonly("time", [](const PySolver& s) { return s.with([](auto& q) { return double(q.time()); }); },
+                             "simulated time [s]")
+      .def_property_readonly("steps", [](const PySolver& s) { return s.with([](auto& q) { return q.steps(); }); })
+      .def_property_readonly("dt", [](const PySolver& s) { return s.with([](auto& q) { return double(q.dt()); }); },
+                             "last time step [s]")
+      .def_property_readonly("n0", [](const PySolver& s) { return s.with([](auto& q) { return q.reference().n0; }); })
+      .def_property_readonly("spacing",
+                             [](const PySolver& s) { return s.with([](auto& q) { return q.parameters().spacing; }); })
+      .def_property_readonly("components",
+                             [](const PySolver& s) {
+                               py::dict d;
+                               s.with([&](auto& q) {
+                                 for (const auto& [slot, name] : q.components()) d[py::str(slot)] = name;
+                                 return 0;
+                               });
+                               return d;
+                             })
+      .def_property_readonly("warnings", [](const PySolver& s) { return s.with([](auto& q) { return q.warnings(); }); })
+      .def_property_readonly(
+          "pressure_solver",
+          [](const PySolver& s) {
+            py::dict d;
+            s.with([&](auto& q) {
+              if constexpr (requires { q.state().pressure.mean_iterations(); }) {
+                const auto& ps = q.state().pressure;
+                d["mean_iterations_per_step"] = ps.mean_iterations();
+                d["max_iterations_per_step"] = ps.max_iterations_used();
+                d["last_relative_residual"] = ps.last_residual();
+              }
+              return 0;
+            });
+            return d;
+          },
+          "iterations and residual of the pressure Poisson solves (implicit-mps; empty for wc-mps)")
       .def_property_readonly(
           "positions",
           [](py::object self) {
             auto& s = self.cast<PySolver&>();
-            const auto& x = s.sim->particles().x;
+            const auto& x = s.with([](auto& q) -> const mps::VecField<2>& { return q.particles().x; });
             return s.view(self, x.data(), {x.cols(), 2}, {2 * 8, 8});
           },
           "positions [m], shape (N, 2); a view valid until the next step")
@@ -193,7 +238,7 @@ PYBIND11_MODULE(mps, m) {
           "velocities",
           [](py::object self) {
             auto& s = self.cast<PySolver&>();
-            const auto& u = s.sim->particles().u;
+            const auto& u = s.with([](auto& q) -> const mps::VecField<2>& { return q.particles().u; });
             return s.view(self, u.data(), {u.cols(), 2}, {2 * 8, 8});
           },
           "velocities [m/s], shape (N, 2)")
@@ -201,7 +246,7 @@ PYBIND11_MODULE(mps, m) {
           "pressure",
           [](py::object self) {
             auto& s = self.cast<PySolver&>();
-            const auto& p = s.sim->particles().p;
+            const auto& p = s.with([](auto& q) -> const mps::ScalarField<>& { return q.particles().p; });
             return s.view(self, p.data(), {p.size()}, {8});
           },
           "pressure [Pa], shape (N,)")
@@ -209,7 +254,7 @@ PYBIND11_MODULE(mps, m) {
           "kind",
           [](py::object self) {
             auto& s = self.cast<PySolver&>();
-            const auto& k = s.sim->particles().kind;
+            const auto& k = s.with([](auto& q) -> const std::vector<mps::Kind>& { return q.particles().kind; });
             return s.view(self, reinterpret_cast<const std::uint8_t*>(k.data()), {py::ssize_t(k.size())}, {1});
           },
           "0 fluid, 1 wall, 2 dummy; shape (N,)")
@@ -217,7 +262,7 @@ PYBIND11_MODULE(mps, m) {
           "id",
           [](py::object self) {
             auto& s = self.cast<PySolver&>();
-            const auto& id = s.sim->particles().id;
+            const auto& id = s.with([](auto& q) -> const std::vector<std::int64_t>& { return q.particles().id; });
             return s.view(self, id.data(), {py::ssize_t(id.size())}, {8});
           },
           "stable particle ids (particles are reordered by cell now and then); shape (N,)")
@@ -225,12 +270,15 @@ PYBIND11_MODULE(mps, m) {
           "every",
           [](py::object self, double interval, py::function f) {
             auto* s = &self.cast<PySolver&>();
-            s->sim->every(interval, [s, f](const Sim&) { f(py::cast(s, py::return_value_policy::reference)); });
+            std::visit([&](auto& q) {
+              q->every(interval, [s, f](const auto&) { f(py::cast(s, py::return_value_policy::reference)); });
+            }, s->sim);
           },
           py::arg("interval"), py::arg("callback"),
           "calls callback(solver) now and every `interval` s of simulated time (0: every step)")
-      .def("step", [](PySolver& s) { s.sim->step(); })
-      .def("run_until", [](PySolver& s, double t) { s.sim->run_until(t); }, py::arg("end_time"))
+      .def("step", [](PySolver& s) { std::visit([](auto& q) { q->step(); }, s.sim); })
+      .def("run_until", [](PySolver& s, double t) { std::visit([&](auto& q) { q->run_until(t); }, s.sim); },
+           py::arg("end_time"))
       .def(
           "write_frame",
           [](PySolver& s, const std::string& folder, const std::string& name) {
@@ -239,19 +287,31 @@ PYBIND11_MODULE(mps, m) {
               mps::harness::prepare_output(folder);
               series = std::make_unique<mps::io::VtuSeries>(folder, name);
             }
-            series->write(s.sim->particles(), s.sim->reference().n0, double(s.sim->time()));
+            s.with([&](auto& q) {
+              series->write(q.particles(), q.reference().n0, double(q.time()));
+              return 0;
+            });
           },
           py::arg("folder"), py::arg("name") = "frames", "appends a VTU frame to FOLDER/NAME.pvd (ParaView)")
-      .def("save_checkpoint", [](const PySolver& s, const std::string& path) { s.sim->save_checkpoint(path); })
-      .def("restore", [](PySolver& s, const std::string& path) { s.sim->restore(path); });
+      .def("save_checkpoint",
+           [](const PySolver& s, const std::string& path) {
+             s.with([&](auto& q) {
+               q.save_checkpoint(path);
+               return 0;
+             });
+           })
+      .def("restore", [](PySolver& s, const std::string& path) { std::visit([&](auto& q) { q->restore(path); }, s.sim); });
 
   m.def(
-      "surge_front", [](const PySolver& s) { return mps::probes::surge_front(s.sim->particles(), s.sim->parameters().spacing); },
+      "surge_front",
+      [](const PySolver& s) {
+        return s.with([](auto& q) { return mps::probes::surge_front(q.particles(), q.parameters().spacing); });
+      },
       py::arg("solver"), "surge front x [m] from the upstream wall (droplets beyond a 2 l0 gap ignored)");
   m.def(
       "water_level",
       [](const PySolver& s, double x0, double x1) {
-        return mps::probes::water_level(s.sim->particles(), x0, x1, s.sim->parameters().spacing);
+        return s.with([&](auto& q) { return mps::probes::water_level(q.particles(), x0, x1, q.parameters().spacing); });
       },
       py::arg("solver"), py::arg("x0"), py::arg("x1"), "free-surface height [m] in the strip x0 <= x < x1");
 }

@@ -19,11 +19,12 @@ ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 ap.add_argument("--dx", type=float, default=0.05715 / 20, help="particle spacing l0 [m]")
 ap.add_argument("--end-time", type=float, default=0.3, help="simulated time [s]")
 ap.add_argument("--out", default="out/martin_moyce_python", help="output folder")
+ap.add_argument("--scheme", default="wc-mps", choices=mps.schemes, help="pressure scheme")
 args = ap.parse_args()
 
 a, g = 0.05715, 9.81  # column width [m], gravity [m/s^2]
 dam = mps.DamBreak(tank_length=8 * a, tank_height=3 * a, column_length=a, column_height=2 * a)
-p = mps.Parameters("wc-mps")
+p = mps.Parameters(args.scheme)
 p.spacing = args.dx
 sim = mps.Solver(dam, p)
 rows = []
@@ -41,7 +42,7 @@ data = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "dat
 with open(data) as f:
     ref = [r for r in csv.DictReader(line for line in f if not line.startswith("#"))]
 fig, ax = plt.subplots(figsize=(6, 4))
-ax.plot([t * math.sqrt(2 * g / a) for t, _ in rows], [x / a for _, x in rows], label="mps (Python), l0 = %.4g m" % args.dx)
+ax.plot([t * math.sqrt(2 * g / a) for t, _ in rows], [x / a for _, x in rows], label="mps (Python, %s), l0 = %.4g m" % (args.scheme, args.dx))
 ax.plot([float(r["T"]) for r in ref], [float(r["Z"]) for r in ref], "ko", label="Martin & Moyce (1952)")
 ax.set_xlabel("T = t sqrt(2 g / a)")
 ax.set_ylabel("Z = front / a")

@@ -30,8 +30,24 @@ def test_parameters_name_every_component_setting():
     assert p.to_dict()["free_surface.beta"] == pytest.approx(0.95)
     with pytest.raises(KeyError):
         p["free_surface.no_such"]
-    with pytest.raises(ValueError, match="scheme 'implicit-mps' is not available"):
-        mps.Parameters("implicit-mps")
+    with pytest.raises(ValueError, match="scheme 'delta' is not available; this module has: wc-mps, implicit-mps"):
+        mps.Parameters("delta")
+    q = mps.Parameters("implicit-mps")
+    assert q.scheme == "implicit-mps" and "pressure.relaxation" in q.keys()
+
+
+def test_the_semi_implicit_scheme_from_python():
+    dam, _ = small_case()
+    p = mps.Parameters("implicit-mps")
+    p.spacing = A / 8
+    p["integrator.courant"] = 0.1
+    sim = mps.Solver(dam, p)
+    assert sim.components["pressure"].startswith("semi-implicit MPS")
+    sim.run_until(0.05)
+    stats = sim.pressure_solver
+    assert stats["mean_iterations_per_step"] > 1 and stats["last_relative_residual"] <= p["pressure.tolerance"]
+    assert mps.surge_front(sim) > A * 1.1
+    assert sim.steps < 200
 
 
 def test_run_with_every_and_numpy_views():
