@@ -82,9 +82,19 @@ set_tests_properties(hydrostatic_vtu_vtk_reader hydrostatic_vtu_snapshots_animat
   FIXTURES_REQUIRED hydrostatic_vtu LABELS io)
 # ParaView's pvbatch renders a frame with tools/render_frame.py, where ParaView
 # (paraview, python3-paraview) and, for Debian's X-only build, xvfb-run are installed.
+# Debian 12's python3-paraview and python3-vtk9 exclude each other: the test is
+# added only where ParaView's Python modules import.
 find_program(MPS_PVBATCH pvbatch)
 find_program(MPS_XVFB_RUN xvfb-run)
+set(_pv_python 1)
 if(MPS_PVBATCH AND MPS_XVFB_RUN)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import paraview.simple" RESULT_VARIABLE _pv_python
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(_pv_python)
+    message(STATUS "mps: pvbatch found but ParaView's Python modules do not import; tools/render_frame.py not tested")
+  endif()
+endif()
+if(MPS_PVBATCH AND MPS_XVFB_RUN AND _pv_python EQUAL 0)
   add_test(NAME hydrostatic_vtu_paraview_render
     COMMAND ${MPS_XVFB_RUN} -a ${MPS_PVBATCH} ${PROJECT_SOURCE_DIR}/tools/render_frame.py
             ${_out}/hydrostatic_vtu/frames.pvd ${_out}/hydrostatic_vtu/paraview.png)
