@@ -327,8 +327,8 @@ if "implicit" in only:
         row(side, "%s Martin & Moyce Z error, l0 = a/%d" % (scheme, round(a / mm_l0)), ez, r)
         row(side, "%s Martin & Moyce H error, l0 = a/%d" % (scheme, round(a / mm_l0)), eh, r)
         row(side, "%s steps (Martin & Moyce)" % scheme, r["steps"], r)
-        walls[("mm", scheme)] = r["wall_time_s"]
-    zl0, zend = (0.03, 1.4) if args.quick else (0.01, 4.0)
+        walls[("mm", scheme)] = r["wall_time_s"] / r["simulated_time_s"]
+    zl0, zend = (0.03, 1.4) if args.quick else (0.01, 1.5)  # P1 windows end at t* = 5 (1.24 s), gauges at 1.3 s
     h1, h2 = mpsval.data("zhou_1999_gauge_H1.csv"), mpsval.data("zhou_1999_gauge_H2.csv")
     for scheme in ("wc-mps", "implicit-mps"):
         extra = ["--scheme", scheme] + (["--courant", "0.1"] if scheme == "implicit-mps" else [])
@@ -367,10 +367,10 @@ if "implicit" in only:
             row(side, "%s CG iterations per step, mean / max (Zhou)" % scheme,
                 r["pressure_solver"]["mean_iterations_per_step"], r,
                 "max %d" % r["pressure_solver"]["max_iterations_per_step"])
-        walls[("zhou", scheme)] = r["wall_time_s"]
+        walls[("zhou", scheme)] = r["wall_time_s"] / r["simulated_time_s"]
     for case in ("mm", "zhou"):
-        row(side, "wall time implicit / WC-MPS, %s" % ("Martin & Moyce" if case == "mm" else "Zhou"),
-            walls[(case, "implicit-mps")] / walls[(case, "wc-mps")], r)
+        row(side, "wall time per simulated second, implicit / WC-MPS, %s" % ("Martin & Moyce" if case == "mm" else "Zhou"),
+            walls[(case, "implicit-mps")] / walls[(case, "wc-mps")], r, "same l0, same machine (shared)")
 
 # ---- report ------------------------------------------------------------------
 total = time.time() - t_start
