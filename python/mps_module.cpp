@@ -22,8 +22,9 @@ namespace py = pybind11;
 namespace {
 
 using WcParams = mps::Parameters<mps::model<2>>;
+using DeltaParams = mps::Parameters<mps::delta_wc_mps_model<2>>;
 using ImplicitParams = mps::Parameters<mps::semi_implicit_model<2>>;
-using AnyParams = std::variant<WcParams, ImplicitParams>;
+using AnyParams = std::variant<WcParams, DeltaParams, ImplicitParams>;
 using Dam = mps::geometry::DamBreak<double>;
 
 // Every described parameter as "slot.key" -> pointer, for dict-like access.
@@ -59,8 +60,11 @@ struct PyParameters {
   explicit PyParameters(const std::string& name) : scheme(name) {
     if (name == "implicit-mps")
       p = ImplicitParams{};
+    else if (name == "delta-wc-mps")
+      p = DeltaParams{};
     else if (name != "wc-mps")
-      throw mps::InvalidArgument("scheme '" + name + "' is not available; this module has: wc-mps, implicit-mps");
+      throw mps::InvalidArgument("scheme '" + name +
+                                 "' is not available; this module has: wc-mps, delta-wc-mps, implicit-mps");
   }
   template <class F>
   decltype(auto) visit(F&& f) {
@@ -99,7 +103,9 @@ struct PyParameters {
 
 // Owns the solver (of the chosen scheme) and the frame series written from Python.
 struct PySolver {
-  std::variant<std::unique_ptr<mps::Solver<mps::model<2>>>, std::unique_ptr<mps::Solver<mps::semi_implicit_model<2>>>> sim;
+  std::variant<std::unique_ptr<mps::Solver<mps::model<2>>>, std::unique_ptr<mps::Solver<mps::delta_wc_mps_model<2>>>,
+               std::unique_ptr<mps::Solver<mps::semi_implicit_model<2>>>>
+      sim;
   std::map<std::string, std::unique_ptr<mps::io::VtuSeries>> series;
 
   PySolver(const Dam& dam, PyParameters& prm) {
@@ -133,7 +139,7 @@ struct PySolver {
 PYBIND11_MODULE(mps, m) {
   m.doc() = "mps: the Moving Particle Semi-implicit method (WC-MPS), Python bindings of the C++ library";
   m.attr("__version__") = mps::version_string;
-  m.attr("schemes") = std::vector<std::string>{"wc-mps", "implicit-mps"};
+  m.attr("schemes") = std::vector<std::string>{"wc-mps", "delta-wc-mps", "implicit-mps"};
   static py::exception<mps::SimulationError> simulation_error(m, "SimulationError", PyExc_RuntimeError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {

@@ -8,7 +8,8 @@ add_executable(mps_tests
   test_neighbors.cpp
   test_operators.cpp
   test_solver.cpp
-  test_pressure.cpp)
+  test_pressure.cpp
+  test_delta.cpp)
 target_link_libraries(mps_tests PRIVATE mps::mps Catch2::Catch2)
 mps_project_target(mps_tests)
 catch_discover_tests(mps_tests PROPERTIES LABELS unit)
@@ -133,6 +134,13 @@ mps_run_and_check(martin_moyce_quick_implicit case mm_quick_implicit
   RUN martin_moyce --n2 2 --dx 0.005715 --end-time 0.1 --scheme implicit-mps
   CHECK ${_val}/check_martin_moyce.py quick ${_out}/mm_quick_implicit)
 mps_case_test(zhou_implicit zhou zhou --dx 0.03 --end-time 1.2 --scheme implicit-mps --courant 0.1)
+# The diffusive WC-MPS on the same quick cases (the gate case moves a wall
+# whose pressure is extrapolated from the fluid).
+mps_run_and_check(martin_moyce_quick_delta case mm_quick_delta
+  RUN martin_moyce --n2 2 --dx 0.005715 --end-time 0.1 --scheme delta-wc-mps
+  CHECK ${_val}/check_martin_moyce.py quick ${_out}/mm_quick_delta)
+mps_case_test(zhou_delta zhou zhou --dx 0.03 --end-time 1.2 --scheme delta-wc-mps)
+mps_case_test(janosi_delta front janosi_wet_bed --dx 0.01 --end-time 0.25 --scheme delta-wc-mps)
 # A pressure Poisson solve capped at one iteration stops the run with exit 3
 # and the documented message (step, time, iterations, residual).
 add_test(NAME implicit_convergence_failure

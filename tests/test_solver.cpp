@@ -101,7 +101,7 @@ struct LinearEosNoTurbulence : mps::model<2> {
 }  // namespace
 
 TEMPLATE_TEST_CASE("composition: swapped components compile and run a short dam break", "[solver][composition]",
-                   mps::model<2>, KoshizukaModel, LinearEosNoTurbulence) {
+                   mps::model<2>, KoshizukaModel, LinearEosNoTurbulence, mps::delta_wc_mps_model<2>) {
   const auto d = column(0.1, 0.2, 0.4);
   const double l0 = 0.01;
   auto sim = make<TestType>(d, l0, params_for<TestType>(d, l0));

@@ -1,7 +1,8 @@
 #pragma once
-// What every example shares: the two models (the paper's WC-MPS and the
-// semi-implicit MPS, chosen with --scheme), their parameters and the run
-// options made into flags, and the preparation of a dam-break case.
+// What every example shares: the three models (the paper's WC-MPS, the
+// diffusive WC-MPS and the semi-implicit MPS, chosen with --scheme), their
+// parameters and the run options made into flags, and the preparation of a
+// dam-break case.
 
 #include <string>
 
@@ -11,13 +12,16 @@
 namespace app {
 
 using WcModel = mps::model<2>;
+using DeltaModel = mps::delta_wc_mps_model<2>;
 using ImplicitModel = mps::semi_implicit_model<2>;
 
 /// The flags of a run: the scheme, the run options, and the parameters of
-/// both models (the semi-implicit scheme's own ones added to the shared ones).
+/// the three models (each scheme's own ones added to the shared ones; a
+/// shared flag not given takes the chosen model's default).
 struct Setup {
   std::string scheme = "wc-mps";
   mps::Parameters<WcModel> wc;
+  mps::Parameters<DeltaModel> delta;
   mps::Parameters<ImplicitModel> implicit;
   mps::harness::RunOptions o;
 
@@ -26,12 +30,20 @@ struct Setup {
   void add_flags(CLI::App& cli) {
     mps::harness::add_run_flags(cli, o);
     cli.add_option("--scheme", scheme,
-                   "pressure scheme: wc-mps (Shakibaeinia & Jin 2010: equation of state) or implicit-mps "
-                   "(Koshizuka & Oka 1996: pressure Poisson equation)")
-        ->check(CLI::IsMember({"wc-mps", "implicit-mps"}))
+                   "pressure scheme: wc-mps (Shakibaeinia & Jin 2010: equation of state on the recounted number "
+                   "density), delta-wc-mps (continuity equation with density diffusion, wall pressure extrapolated "
+                   "from the fluid) or implicit-mps (Koshizuka & Oka 1996: pressure Poisson equation)")
+        ->check(CLI::IsMember({"wc-mps", "delta-wc-mps", "implicit-mps"}))
         ->capture_default_str();
     mps::harness::add_parameter_flags(cli, wc);
+    mps::harness::add_parameter_flags(cli, delta, true);
     mps::harness::add_parameter_flags(cli, implicit, true);
+    auto* alpha = cli.get_option("--alpha");
+    alpha->description(alpha->get_description() + " (default " + mps::exact(delta.integrator.artificial_viscosity) +
+                       " with --scheme delta-wc-mps)");
+    cli.parse_complete_callback([this, &cli] {
+      if (scheme == "delta-wc-mps") mps::harness::adopt_defaults(cli, wc, mps::Parameters<DeltaModel>{});
+    });
   }
 
   /// Calls f(parameters) with the chosen scheme's parameters (the shared
@@ -41,6 +53,10 @@ struct Setup {
     if (scheme == "implicit-mps") {
       mps::copy_shared(wc, implicit);
       return f(implicit);
+    }
+    if (scheme == "delta-wc-mps") {
+      mps::copy_shared(wc, delta);
+      return f(delta);
     }
     return f(wc);
   }

@@ -10,12 +10,14 @@
 // Every slot is checked against its concept when the solver is instantiated
 // (the static_assert names the slot and the concept).
 
+#include "mps/boundary/fluid_extrapolated.hpp"
 #include "mps/boundary/wall_and_dummy.hpp"
 #include "mps/eos/tait.hpp"
 #include "mps/free_surface/beta_test.hpp"
 #include "mps/integrators/fractional_step.hpp"
 #include "mps/kernels/cubic.hpp"
 #include "mps/neighbors/verlet.hpp"
+#include "mps/pressure/delta_wc_mps.hpp"
 #include "mps/pressure/semi_implicit.hpp"
 #include "mps/pressure/wc_mps.hpp"
 #include "mps/turbulence/sps_smagorinsky.hpp"
@@ -42,6 +44,15 @@ template <int D, std::floating_point S = double>
   requires Dimension<D>
 struct semi_implicit_model : model<D, S> {
   using pressure = pressure::SemiImplicit;
+};
+
+/// The default model with the diffusive WC-MPS scheme and the wall pressure
+/// extrapolated from the fluid (pressure::DeltaWcMps, boundary::FluidExtrapolated).
+template <int D, std::floating_point S = double>
+  requires Dimension<D>
+struct delta_wc_mps_model : model<D, S> {
+  using pressure = pressure::DeltaWcMps;
+  using boundary = boundary::FluidExtrapolated;
 };
 
 }  // namespace mps

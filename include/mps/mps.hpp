@@ -31,6 +31,7 @@
 #include "mps/eos/tait.hpp"
 
 #include "mps/boundary/concept.hpp"
+#include "mps/boundary/fluid_extrapolated.hpp"
 #include "mps/boundary/moving_wall.hpp"
 #include "mps/boundary/wall_and_dummy.hpp"
 #include "mps/free_surface/beta_test.hpp"
@@ -39,6 +40,7 @@
 #include "mps/turbulence/none.hpp"
 #include "mps/turbulence/sps_smagorinsky.hpp"
 #include "mps/pressure/concept.hpp"
+#include "mps/pressure/delta_wc_mps.hpp"
 #include "mps/pressure/semi_implicit.hpp"
 #include "mps/pressure/wc_mps.hpp"
 #include "mps/integrators/concept.hpp"

@@ -50,6 +50,13 @@ struct Parameters {
   parameters_of<typename Model::integrator> integrator{};
   parameters_of<typename Model::neighbors> neighbors{};
 
+  /// The components' defaults; a pressure scheme may recommend defaults for
+  /// other slots (`recommend(parameters)`, e.g. the diffusive WC-MPS's lower
+  /// artificial viscosity).
+  Parameters() {
+    if constexpr (requires(Parameters& p) { Model::pressure::recommend(p); }) Model::pressure::recommend(*this);
+  }
+
   static Vec<D, S> default_gravity() {
     Vec<D, S> g = Vec<D, S>::Zero();
     g[D - 1] = S(-9.81);
@@ -119,23 +126,30 @@ struct Parameters {
   }
 };
 
-/// Copies every parameter that `to` shares with `from` (same slot and key,
-/// same type) and the case's vectors: e.g. the settings given for one model
-/// onto a model that differs in one slot.
-template <class A, class B>
-void copy_shared(const Parameters<A>& from, Parameters<B>& to) {
-  static_assert(Parameters<A>::D == Parameters<B>::D, "copy_shared: the models' dimensions differ");
+/// Copies every described parameter that `to` shares with `from` (same slot
+/// and key, same type) for which `take(slot, spec, from_value, to_value)` is true.
+template <class A, class B, class Take>
+void copy_shared_fields(const Parameters<A>& from, Parameters<B>& to, Take&& take) {
   to.for_each_part([&](std::string_view slot, std::string_view, auto& dst) {
     for_each_field(dst, [&](const Spec& ds, auto& dv) {
       from.for_each_part([&](std::string_view from_slot, std::string_view, const auto& src) {
         if (from_slot != slot) return;
         for_each_field(src, [&](const Spec& ss, const auto& sv) {
           if constexpr (std::is_same_v<std::remove_cvref_t<decltype(sv)>, std::remove_cvref_t<decltype(dv)>>)
-            if (ss.key == ds.key) dv = sv;
+            if (ss.key == ds.key && take(slot, ds, sv, std::as_const(dv))) dv = sv;
         });
       });
     });
   });
+}
+
+/// Copies every parameter that `to` shares with `from` (same slot and key,
+/// same type) and the case's vectors: e.g. the settings given for one model
+/// onto a model that differs in one slot.
+template <class A, class B>
+void copy_shared(const Parameters<A>& from, Parameters<B>& to) {
+  static_assert(Parameters<A>::D == Parameters<B>::D, "copy_shared: the models' dimensions differ");
+  copy_shared_fields(from, to, [](std::string_view, const Spec&, const auto&, const auto&) { return true; });
   to.gravity = from.gravity;
   to.domain_lo = from.domain_lo;
   to.domain_hi = from.domain_hi;

@@ -74,6 +74,7 @@ class Solver {
         integrator_(params_.integrator) {
     refresh_neighbors(state_);
     state_.pressure.initialize(state_);
+    state_.boundary.update_pressure(state_);
     initial_fluid_ = state_.particles.count(Kind::Fluid);
   }
 

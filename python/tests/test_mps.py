@@ -30,8 +30,11 @@ def test_parameters_name_every_component_setting():
     assert p.to_dict()["free_surface.beta"] == pytest.approx(0.95)
     with pytest.raises(KeyError):
         p["free_surface.no_such"]
-    with pytest.raises(ValueError, match="scheme 'delta' is not available; this module has: wc-mps, implicit-mps"):
+    with pytest.raises(ValueError,
+                       match="scheme 'delta' is not available; this module has: wc-mps, delta-wc-mps, implicit-mps"):
         mps.Parameters("delta")
+    d = mps.Parameters("delta-wc-mps")
+    assert d["pressure.delta"] == pytest.approx(0.1) and d["integrator.artificial_viscosity_alpha"] == pytest.approx(0.02)
     q = mps.Parameters("implicit-mps")
     assert q.scheme == "implicit-mps" and "pressure.relaxation" in q.keys()
 
@@ -48,6 +51,17 @@ def test_the_semi_implicit_scheme_from_python():
     assert stats["mean_iterations_per_step"] > 1 and stats["last_relative_residual"] <= p["pressure.tolerance"]
     assert mps.surge_front(sim) > A * 1.1
     assert sim.steps < 200
+
+
+def test_the_diffusive_scheme_from_python():
+    dam, _ = small_case()
+    p = mps.Parameters("delta-wc-mps")
+    p.spacing = A / 8
+    sim = mps.Solver(dam, p)
+    assert sim.components["pressure"].startswith("diffusive WC-MPS")
+    assert sim.components["boundary"].startswith("wall + dummy particles, pressure extrapolated")
+    sim.run_until(0.05)
+    assert mps.surge_front(sim) > A * 1.1
 
 
 def test_run_with_every_and_numpy_views():

@@ -293,33 +293,42 @@ if "zhou" in only:
         ax.grid(alpha=0.3)
         save(fig, "zhou_P1_%s.png" % label)
 
-# ---- 5. Semi-implicit MPS beside WC-MPS ----------------------------------------
-# The same cases with --scheme implicit-mps (pressure Poisson equation, C = 0.1)
-# and with the paper's WC-MPS: hydrostatic bed pressure, the Martin & Moyce
-# front, the Zhou gauges before the reflected wave and the P1 noise; steps,
-# CG iterations and the wall-time ratio implicit / WC-MPS at the same l0.
+# ---- 5. The three pressure schemes side by side ---------------------------------
+# The same cases with the paper's WC-MPS, the diffusive WC-MPS (--scheme
+# delta-wc-mps: continuity equation + density diffusion, wall pressure
+# extrapolated from the fluid, hydrostatic start, alpha = 0.02, corrected
+# gradient, shifting) and the semi-implicit MPS (--scheme implicit-mps,
+# C = 0.1): hydrostatic bed pressure and mean speed, the Martin & Moyce front,
+# the Zhou gauges before the reflected wave and the P1 noise; steps, CG
+# iterations and the wall time per simulated second of each against WC-MPS.
 if "implicit" in only:
     H, g_h = 0.5, RHO * G * 0.5
-    side = "Semi-implicit MPS beside WC-MPS"
-    hl0 = 0.02
-    for scheme in ("wc-mps", "implicit-mps"):
+    side = "The three pressure schemes side by side"
+    schemes = ("wc-mps", "delta-wc-mps", "implicit-mps")
+    for hl0 in ((0.02,) if args.quick else (0.02, 0.01)):
+      for scheme in schemes:
         extra = ["--scheme", scheme] + (["--courant", "0.1"] if scheme == "implicit-mps" else [])
         out, r = run("hydrostatic", "hydro_%s_l0_%.3f" % (scheme, hl0), "--dx", hl0, "--end-time",
                      0.3 if args.quick else 1.0, *extra)
         p = mpsval.read_csv(os.path.join(out, "probes.csv"))
         sel = p["t_s"] >= (0.1 if args.quick else 0.5)
         ref = RHO * G * (H - hl0 / 2)  # the bed row's depth
-        row(side, "%s hydrostatic bed-pressure mean / rho g (H - l0/2) - 1" % scheme, p["p_bed_Pa"][sel].mean() / ref - 1, r,
-            "t in [0.5, 1] s, l0 = %g m" % hl0)
-        row(side, "%s hydrostatic bed-pressure std / rho g H" % scheme, p["p_bed_Pa"][sel].std() / g_h, r, "t in [0.5, 1] s")
-        row(side, "%s steps (hydrostatic)" % scheme, r["steps"], r)
+        row(side, "%s hydrostatic bed-pressure mean / rho g H - 1, l0 = %g m" % (scheme, hl0),
+            p["p_bed_Pa"][sel].mean() / g_h - 1, r, "t in [0.5, 1] s (target within 2 %)")
+        row(side, "%s hydrostatic bed-pressure mean / rho g (H - l0/2) - 1, l0 = %g m" % (scheme, hl0),
+            p["p_bed_Pa"][sel].mean() / ref - 1, r, "t in [0.5, 1] s")
+        row(side, "%s hydrostatic bed-pressure std / rho g H, l0 = %g m" % (scheme, hl0), p["p_bed_Pa"][sel].std() / g_h,
+            r, "t in [0.5, 1] s (target <= 3 %)")
+        row(side, "%s hydrostatic mean speed at the end / sqrt(g H), l0 = %g m" % (scheme, hl0),
+            p["mean_speed_m_s"][-1] / math.sqrt(G * H), r, "at t = 1 s (target <= 0.5 %)")
+        row(side, "%s steps (hydrostatic, l0 = %g m)" % (scheme, hl0), r["steps"], r)
         if "pressure_solver" in r:
             row(side, "%s CG iterations per step, mean (hydrostatic)" % scheme,
                 r["pressure_solver"]["mean_iterations_per_step"], r)
     a = 0.05715
     mm_l0 = a / 10 if args.quick else a / 40
     walls = {}
-    for scheme in ("wc-mps", "implicit-mps"):
+    for scheme in schemes:
         extra = ["--scheme", scheme] + (["--courant", "0.1"] if scheme == "implicit-mps" else [])
         name = ("mm_n2_2_l0_%.5f" % mm_l0) if scheme == "wc-mps" else "mm_implicit_l0_%.5f" % mm_l0
         out, r = run("martin_moyce", name, "--n2", 2, "--dx", mm_l0, "--end-time", 0.1 if args.quick else 0.3, *extra)
@@ -330,9 +339,9 @@ if "implicit" in only:
         walls[("mm", scheme)] = r["wall_time_s"] / r["simulated_time_s"]
     zl0, zend = (0.03, 1.4) if args.quick else (0.01, 1.5)  # P1 windows end at t* = 5 (1.24 s), gauges at 1.3 s
     h1, h2 = mpsval.data("zhou_1999_gauge_H1.csv"), mpsval.data("zhou_1999_gauge_H2.csv")
-    for scheme in ("wc-mps", "implicit-mps"):
+    for scheme in schemes:
         extra = ["--scheme", scheme] + (["--courant", "0.1"] if scheme == "implicit-mps" else [])
-        name = ("zhou_l0_%.3f_c0_default" % zl0) if scheme == "wc-mps" else "zhou_implicit_l0_%.3f" % zl0
+        name = ("zhou_l0_%.3f_c0_default" % zl0) if scheme == "wc-mps" else "zhou_%s_l0_%.3f" % (scheme, zl0)
         out, r = run("zhou", name, "--dx", zl0, "--end-time", zend, *extra)
         p = mpsval.read_csv(os.path.join(out, "probes.csv"))
         for gname, gd in (("H1", h1), ("H2", h2)):
@@ -369,8 +378,10 @@ if "implicit" in only:
                 "max %d" % r["pressure_solver"]["max_iterations_per_step"])
         walls[("zhou", scheme)] = r["wall_time_s"] / r["simulated_time_s"]
     for case in ("mm", "zhou"):
-        row(side, "wall time per simulated second, implicit / WC-MPS, %s" % ("Martin & Moyce" if case == "mm" else "Zhou"),
-            walls[(case, "implicit-mps")] / walls[(case, "wc-mps")], r, "same l0, same machine (shared)")
+        for scheme in schemes[1:]:
+            row(side, "wall time per simulated second, %s / wc-mps, %s" % (
+                scheme, "Martin & Moyce" if case == "mm" else "Zhou"),
+                walls[(case, scheme)] / walls[(case, "wc-mps")], r, "same l0, same machine (shared)")
 
 # ---- report ------------------------------------------------------------------
 total = time.time() - t_start

@@ -31,6 +31,7 @@ enum class Use {
   pressure_gradient,     ///< the pressure gradient and its minimum p_hat
   collision,             ///< the collision guard
   pressure_poisson,      ///< the Laplacian of a pressure Poisson equation (semi-implicit schemes)
+  continuity,            ///< the velocity divergence of a continuity equation (diffusive WC-MPS)
 };
 
 /// A boundary handler B for the solver state St:

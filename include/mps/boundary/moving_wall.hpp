@@ -17,6 +17,9 @@ struct MovingWall {
   S stop = std::numeric_limits<S>::infinity();  ///< [s]
 
   [[nodiscard]] Vec<D, S> velocity_at(S t) const { return (t >= start && t < stop) ? velocity : Vec<D, S>::Zero(); }
+  /// The prescribed acceleration [m/s^2]: zero, the velocity is constant
+  /// while the wall moves (the impulsive start and stop are not represented).
+  [[nodiscard]] Vec<D, S> acceleration_at(S) const { return Vec<D, S>::Zero(); }
 };
 
 }  // namespace mps::boundary

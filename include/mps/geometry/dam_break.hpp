@@ -30,6 +30,10 @@ struct DamBreak {
   S downstream_depth = 0;  ///< still water downstream of the column [m] (0: dry bed)
   S gate_speed = 0;        ///< upward speed of the gate [m/s] (0: no gate, instantaneous release)
   int gate_layers = 2;     ///< thickness of the gate plate in wall layers
+  /// The column and the downstream water start at rest in the hydrostatic
+  /// state, p = rho0 |g| x depth below their own free surface (false: p = 0).
+  /// A scheme that evolves the density takes its initial density from it.
+  bool hydrostatic_start = true;
 
   [[nodiscard]] bool has_gate() const noexcept { return gate_speed > 0; }
 
@@ -83,7 +87,28 @@ struct DamBreak {
     if constexpr (requires { p.eos.sound_speed; })
       if (std::isnan(p.eos.sound_speed)) p.eos.sound_speed = 10 * p.expected_max_speed;
     std::tie(p.fluid_lo, p.fluid_hi) = fluid_region(p.spacing);
-    return build(p.spacing, layers_for(p));
+    auto particles = build(p.spacing, layers_for(p));
+    if constexpr (requires { p.eos.density; })
+      if (hydrostatic_start) set_hydrostatic(particles, p.spacing, S(p.eos.density) * p.gravity.norm());
+    return particles;
+  }
+
+  /// The free-surface height [m] of the water a fluid particle at x belongs
+  /// to on the lattice of spacing l0: the column's or the downstream water's.
+  [[nodiscard]] S surface_level(S x, S l0) const {
+    auto snap = [&](S v) { return std::round(v / l0) * l0; };
+    return x < snap(column_length) ? snap(column_height) : snap(downstream_depth);
+  }
+
+  /// p = rho_g x depth for every fluid particle, depth below its own surface
+  /// (rho_g = rho0 |g| [Pa/m]).
+  void set_hydrostatic(Particles<2, S>& particles, S l0, S rho_g) const {
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      if (particles.kind[i] != Kind::Fluid) continue;
+      const auto c = static_cast<Eigen::Index>(i);
+      const S depth = surface_level(particles.x(0, c), l0) - particles.x(1, c);
+      particles.p[c] = depth > S(0) ? rho_g * depth : S(0);
+    }
   }
 
   /// Particles on the lattice of spacing l0 with the solid layers a boundary

@@ -24,11 +24,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "mps/core/error.hpp"
 #include "mps/core/parameter.hpp"
@@ -116,6 +118,32 @@ void add_parameter_flags(CLI::App& cli, Params& p, bool skip_existing = false) {
             ->default_str(exact(value));
       }
     });
+  });
+}
+
+/// After parsing, for a run of another model than the one whose parameters
+/// the flags write to (`bound`): every flag that was not given (on the command
+/// line or in the case file) takes the other model's default where the two
+/// differ, e.g. the lower artificial viscosity a diffusive scheme recommends.
+/// The option's default is updated too, so config.toml records what runs.
+/// Call from a parse-complete callback (before harness::main saves config.toml).
+template <class Bound, class Other>
+void adopt_defaults(CLI::App& cli, Bound& bound, const Other& defaults) {
+  auto differ = [](const auto& a, const auto& b) { return !(a == b || (a != a && b != b)); };  // NaN: both unset
+  std::vector<std::string> differing;  // "slot.key" whose defaults differ between the two models
+  Bound base{};
+  copy_shared_fields(defaults, base, [&](std::string_view slot, const Spec& s, const auto& theirs, const auto& ours) {
+    if (differ(theirs, ours)) differing.push_back(std::string(slot) + "." + std::string(s.key));
+    return false;
+  });
+  copy_shared_fields(defaults, bound, [&](std::string_view slot, const Spec& s, const auto& theirs, const auto&) {
+    if (s.flag.empty()) return false;
+    if (std::find(differing.begin(), differing.end(), std::string(slot) + "." + std::string(s.key)) == differing.end())
+      return false;
+    auto* opt = cli.get_option_no_throw("--" + std::string(s.flag));
+    if (opt == nullptr || opt->count() > 0) return false;
+    opt->default_str(exact(theirs));
+    return true;
   });
 }
 

@@ -39,6 +39,9 @@
 #include <sstream>
 #include <string_view>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
 #include "mps/boundary/concept.hpp"
 #include "mps/core/error.hpp"
 #include "mps/core/parameter.hpp"
@@ -65,6 +68,22 @@ struct FractionalStep {
     double restitution = 0.2;       ///< e [-]
     double viscous_number = 0.125;  ///< dt <= viscous_number l0^2 / nu_max
     double min_dt_fraction = 1e-6;  ///< stop if dt < this x C l0 / c
+    /// Corrected pressure gradient: M_i^-1 sum_j (p_j - p_hat_i) r_ij w_ij / r_ij^2
+    /// (operators::MomentSum), exact for a linear pressure on any arrangement,
+    /// where the normalised moment matrix (d/n0) M_i is well conditioned
+    /// (smallest eigenvalue >= 0.5: a nearly full support;
+    /// elsewhere, e.g. at the free surface and in splashes, the
+    /// plain minimum form).
+    bool corrected_gradient = false;
+    /// Particle shifting (Fickian, after Lind et al. 2012, J. Comput. Phys.
+    /// 231:1499, eq. 11): at the end of a step each interior fluid particle
+    /// moves by dr_i = -A l0^2 <grad C>_i, <grad C>_i = d/n0 sum_j r_ij w_ij / r_ij^2
+    /// (the MPS gradient of the particle concentration), away from where
+    /// particles crowd. Interior: number density >= shifting_threshold n0, so
+    /// particles at and near the free surface (whose concentration gradient is
+    /// the surface itself) are not moved. 0 switches it off.
+    double shifting = 0;
+    double shifting_threshold = 0.99;
 
     template <class V>
     void describe(V& v) {
@@ -89,6 +108,15 @@ struct FractionalStep {
              .note = "the run stops if dt falls below this x C l0 / c0", .lo = 0, .hi = 1, .lo_open = true,
              .hi_open = true},
         min_dt_fraction);
+      v(Spec{.key = "shifting", .flag = "shifting", .label = "particle shifting coefficient (A)",
+             .note = "dr = -A l0^2 grad C per step, interior particles; 0 switches it off", .lo = 0, .hi = 0.2},
+        shifting);
+      v(Spec{.key = "shifting_threshold", .flag = "shifting-threshold", .label = "shifting threshold",
+             .note = "particles with n < this x n0 are not shifted", .lo = 0, .hi = 2, .lo_open = true},
+        shifting_threshold);
+      v(Spec{.key = "corrected_gradient", .flag = "corrected-gradient",
+             .label = "pressure gradient corrected by the moment matrix (exact for linear fields)"},
+        corrected_gradient);
     }
 
     [[nodiscard]] std::vector<std::string> warnings() const {
@@ -207,10 +235,23 @@ struct FractionalStep {
     // (-dt/rho0) times the gradient's d/n0, folded into one factor.
     const S grad_scale = -dt / s.eos.density() * S(D) / n0;
     const auto pressured = boundary::participants<B, Use::pressure_gradient>(kind);
+    const bool corrected = prm.corrected_gradient;
+    const S moment_scale = S(D) / n0;
     operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
       operators::GradientSum<D, S> grad{P.p, operators::neighbourhood_min(c, i, P.p, pressured)};
-      c.for_each_pair(i, pressured, grad);
-      s.work.col(static_cast<Eigen::Index>(i)) = grad_scale * grad.sum;
+      operators::MomentSum<D, S> moment;
+      c.for_each_pair(i, pressured, [&](const auto& p) {
+        grad(p);
+        if (corrected) moment(p);
+      });
+      Vec<D, S> g = grad_scale * grad.sum;
+      if (corrected) {
+        const Eigen::Matrix<S, D, D> A = moment_scale * moment.sum;
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix<S, D, D>> eig;
+        eig.computeDirect(A, Eigen::EigenvaluesOnly);
+        if (eig.eigenvalues()[0] >= S(0.5)) g = A.ldlt().solve(g);
+      }
+      s.work.col(static_cast<Eigen::Index>(i)) = g;
     });
     apply_correction(s, dt);
     St::lap(T.correction, clock);
@@ -233,6 +274,27 @@ struct FractionalStep {
         s.work.col(k) = du;
       });
       apply_correction(s, dt);
+    }
+    St::lap(T.collision, clock);
+
+    // --- particle shifting (Lind et al. 2012) -----------------------------
+    if (prm.shifting > 0) {
+      const S amount = -S(prm.shifting) * l0 * l0 * operators::gradient_scale<D>(n0);
+      const S interior = S(prm.shifting_threshold) * n0;
+      const auto counted = boundary::participants<B, Use::number_density>(kind);
+      operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
+        S count = 0;
+        Vec<D, S> toward = Vec<D, S>::Zero();
+        c.for_each_pair(i, counted, [&](const auto& p) {
+          count += p.w;
+          toward += (p.w / p.r2) * p.r;
+        });
+        s.work.col(static_cast<Eigen::Index>(i)) = count >= interior ? Vec<D, S>(amount * toward) : Vec<D, S>::Zero();
+      });
+      operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
+        const auto k = static_cast<Eigen::Index>(i);
+        P.x.col(k) += s.work.col(k);
+      });
     }
     St::lap(T.collision, clock);
     s.time += dt;

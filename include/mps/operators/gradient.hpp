@@ -48,6 +48,20 @@ struct TensorGradientSum {
   }
 };
 
+/// Pair term of the moment matrix M_i = sum_j (w_ij / r_ij^2) r_ij r_ij^T. On
+/// a full isotropic neighbourhood (d/n0) M_i = I; M_i^-1 applied to a
+/// GradientSum makes the gradient exact for linear fields on any particle
+/// arrangement (the corrective matrix of Randles & Libersky 1996, used for
+/// MPS by Khayyer & Gotoh 2011, Appl. Ocean Res. 33:251).
+template <int D, std::floating_point S>
+struct MomentSum {
+  Eigen::Matrix<S, D, D> sum = Eigen::Matrix<S, D, D>::Zero();
+  template <class P>
+  void operator()(const P& p) {
+    sum.noalias() += (p.w / p.r2) * p.r * p.r.transpose();
+  }
+};
+
 /// phi_hat_i = min(phi_i, phi_j) over the neighbours `take` admits within re.
 template <class Ctx, ParticleFilter F>
 [[nodiscard]] typename Ctx::scalar neighbourhood_min(const Ctx& c, std::size_t i, const ScalarField<typename Ctx::scalar>& phi,

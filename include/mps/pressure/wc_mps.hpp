@@ -40,8 +40,12 @@ struct WcMps {
     return s.eos.sound_speed();
   }
 
+  /// The pressure of the initial positions (the particles' given pressure is
+  /// not state for this scheme).
   template <class St>
-  void initialize(St&) {}
+  void initialize(St& s) {
+    update(s, typename St::S(0));
+  }
 
   template <class St>
   void update(St& s, typename St::S) {

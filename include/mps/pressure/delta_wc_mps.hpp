@@ -1,0 +1,231 @@
+#pragma once
+// A diffusive weakly compressible MPS scheme: the number density is state,
+// evolved by the continuity equation, with a density-diffusion term in the
+// spirit of delta-SPH (Molteni & Colagrossi 2009, Comput. Phys. Commun.
+// 180:861, eq. 11; Antuono et al. 2010, Comput. Phys. Commun. 181:532) written
+// with the MPS Laplacian and made hydrostatically consistent (Antuono et al.
+// 2012, Comput. Phys. Commun. 183:2570, the hydrostatic part of the density
+// taken out of the diffused difference). In every step, at the predicted
+// positions x* and velocities u*:
+//
+//   dn_i/dt = -n_i <div u*>_i + D_i                         (continuity, Koshizuka & Oka 1996 divergence)
+//   D_i     = delta h c0 kappa 2d/(lambda n0) sum_j [p_j - p_i - rho0 g.(x_j - x_i)] w_ij
+//   n_i    <- n_i + dt dn_i/dt,  p_i = EOS(n_i / n0)
+//
+// where p_j = EOS(n_j / n0) is the pressure of the evolved number density
+// (unclamped), kappa = n0 / (rho0 c0^2) converts a pressure difference into a
+// number-density difference (the equation of state's slope at n0; exact for
+// the linear EOS, within ~3 % for Tait at a 0.5 m depth), and h = re / 2, the
+// smoothing length of an SPH kernel with the same support. The sum is the MPS
+// Laplacian (Koshizuka & Oka 1996, eq. 10) of the non-hydrostatic pressure,
+// so D_i ~ delta h c0 lap(n - n_hydrostatic), the delta-SPH term's continuum
+// limit.
+//
+// Properties (tested):
+//  - On water at rest in the hydrostatic state p_j - p_i = rho0 g.(x_j - x_i)
+//    for every pair, so D_i = 0 to round-off: still water is not diffused.
+//  - The pair term is antisymmetric in i, j with a symmetric weight, and only
+//    fluid pairs enter it, so sum_i D_i = 0: the diffusion conserves the total
+//    fluid number density sum_i n_i (the discrete mass, n_i / n0 = rho_i / rho0).
+//
+// The divergence runs over the neighbours the boundary admits for the
+// continuity equation (fluid, wall and dummy particles for WallAndDummy: a
+// fluid particle approaching a wall is compressed by it). The free surface is
+// found as in WC-MPS, by the beta-test on the number density recounted at x*
+// (Jafari Nodoushan et al. 2015, eq. 22), and gets p = 0 with the number
+// density that goes with it, n = n0: the divergence of a particle with half a
+// neighbourhood is biased, and its evolved n would drift (measured: +3 % in
+// 1 s of still water), then kick the particle when it rejoins the bulk.
+// Negative fluid pressures are clamped to zero unless keep_negative_pressure,
+// as in pressure::WcMps. The initial number density follows the particles'
+// initial pressure (n = n0 EOS^-1(p)): a case that starts in the hydrostatic
+// state (geometry::DamBreak::hydrostatic_start) starts at rest.
+//
+// The scheme needs less artificial viscosity than WC-MPS (the diffusion
+// carries the stabilisation); it recommends to the integrator alpha = 0.02,
+// the corrected pressure gradient and particle shifting. Without a recount
+// nothing ties the pressure to the particle arrangement, so the gradient's
+// error on a disordered arrangement drives a slow circulation in still water
+// (measured at l0 = 0.02 m: mean speed 0.03 m/s after 2 s); the corrected
+// gradient removes that error for the hydrostatic field and shifting keeps
+// the arrangement regular (0.007 m/s, not growing).
+
+#include <cmath>
+#include <sstream>
+#include <string_view>
+#include <vector>
+
+#include "mps/boundary/concept.hpp"
+#include "mps/core/error.hpp"
+#include "mps/core/parameter.hpp"
+#include "mps/operators/gradient.hpp"
+#include "mps/operators/laplacian.hpp"
+#include "mps/pressure/concept.hpp"
+
+namespace mps::pressure {
+
+struct DeltaWcMps {
+  static constexpr std::string_view name =
+      "diffusive WC-MPS: continuity equation + hydrostatic-consistent density diffusion "
+      "(after Molteni & Colagrossi 2009, Antuono et al. 2010)";
+  /// The artificial viscosity this scheme recommends to the integrator.
+  static constexpr double recommended_artificial_viscosity = 0.02;
+  /// The particle shifting coefficient it recommends (integrators::FractionalStep::parameters::shifting).
+  static constexpr double recommended_shifting = 0.02;
+
+  struct parameters {
+    double delta = 0.1;                   ///< diffusion coefficient delta [-]
+    bool hydrostatic_correction = true;   ///< take the hydrostatic part out of the diffused pressure
+    bool keep_negative_pressure = false;  ///< false: fluid p < 0 is set to 0
+    template <class V>
+    void describe(V& v) {
+      v(Spec{.key = "delta", .flag = "delta", .label = "density diffusion coefficient (delta)",
+             .note = "D = delta h c0 lap(n), h = re/2; 0 switches the diffusion off", .lo = 0, .hi = 1},
+        delta);
+      v(Spec{.key = "hydrostatic_correction", .flag = "hydrostatic-correction",
+             .label = "diffuse only the non-hydrostatic part of the pressure"},
+        hydrostatic_correction);
+      v(Spec{.key = "keep_negative_pressure", .flag = "keep-negative-pressure",
+             .label = "keep fluid pressures below zero instead of clamping them to 0"},
+        keep_negative_pressure);
+    }
+  };
+
+  DeltaWcMps() : DeltaWcMps(parameters{}) {}
+  explicit DeltaWcMps(const parameters& p) : prm(p) { validate_fields(p, "pressure"); }
+
+  /// Defaults this scheme sets in the other slots of a model's parameters.
+  template <class Params>
+  static void recommend(Params& p) {
+    if constexpr (requires { p.integrator.artificial_viscosity; })
+      p.integrator.artificial_viscosity = recommended_artificial_viscosity;
+    if constexpr (requires { p.integrator.corrected_gradient; }) p.integrator.corrected_gradient = true;
+    if constexpr (requires { p.integrator.shifting; }) p.integrator.shifting = recommended_shifting;
+  }
+
+  [[nodiscard]] static constexpr bool solves(Kind k) noexcept { return k == Kind::Fluid; }
+
+  template <class St>
+  [[nodiscard]] typename St::S signal_speed(const St& s) const {
+    return s.eos.sound_speed();
+  }
+
+  /// n = n0 EOS^-1(p) for the fluid's initial pressure; then p from that n.
+  template <class St>
+  void initialize(St& s) {
+    using S = typename St::S;
+    auto& P = s.particles;
+    const S n0 = s.reference.n0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.kind[i] != Kind::Fluid) continue;
+      const auto k = static_cast<Eigen::Index>(i);
+      const S ratio = s.eos.ratio(P.p[k]);
+      if (!std::isfinite(ratio) || !(ratio > S(0))) {
+        std::ostringstream m;
+        m << "particles: initial pressure " << P.p[k] << " Pa of particle id " << P.id[i]
+          << " has no density under the equation of state (it must exceed -rho0 c0^2 / gamma)";
+        throw InvalidArgument(m.str());
+      }
+      P.n[k] = n0 * ratio;
+    }
+    surface_.assign(P.size(), 0);
+    finish(s, false);
+  }
+
+  /// D_i [1/s]: the diffusion term of particle i from the current P.n.
+  template <class St>
+  [[nodiscard]] typename St::S diffusion(const St& s, std::size_t i) const {
+    using S = typename St::S;
+    const auto c = s.context();
+    const auto& P = s.particles;
+    const S n0 = s.reference.n0;
+    const Vec<St::D, S> rho_g = s.eos.density() * s.params.gravity;
+    const S p_i = s.eos.pressure(P.n[static_cast<Eigen::Index>(i)] / n0);
+    S sum = 0;
+    c.for_each_pair(i, boundary::fluid(P.kind), [&](const auto& pr) {
+      S dp = s.eos.pressure(P.n[pr.j] / n0) - p_i;
+      if (prm.hydrostatic_correction) dp -= rho_g.dot(pr.r);
+      sum += dp * pr.w;
+    });
+    return diffusion_scale(s) * sum;
+  }
+
+  template <class St>
+  void update(St& s, typename St::S dt) {
+    using S = typename St::S;
+    using B = typename St::boundary_type;
+    auto& P = s.particles;
+    const auto c = s.context();
+    const S n0 = s.reference.n0;
+    const S div_scale = operators::gradient_scale<St::D>(n0);
+    const S diff_scale = diffusion_scale(s);
+    const bool correct = prm.hydrostatic_correction;
+    const Vec<St::D, S> rho_g = s.eos.density() * s.params.gravity;
+    const auto& kind = P.kind;
+    const auto counted = boundary::participants<B, boundary::Use::number_density>(kind);
+    const auto continuity = boundary::participants<B, boundary::Use::continuity>(kind);
+    rate_.resize(P.size());
+    surface_.resize(P.size());
+    // Rates from the old n of every neighbour, then the update: the result
+    // does not depend on the order of particles or the thread count.
+    operators::for_each_target(P.size(), boundary::fluid(kind), [&](std::size_t i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      const Vec<St::D, S> u_i = P.u.col(k);
+      const S p_i = s.eos.pressure(P.n[k] / n0);
+      S count = 0, div = 0, diff = 0;
+      c.for_each_pair(i, operators::All{}, [&](const auto& pr) {
+        if (counted(pr.j)) count += pr.w;
+        if (continuity(pr.j)) div += (P.u.col(pr.j) - u_i).dot(pr.r) * pr.w / pr.r2;
+        if (kind[pr.j] == Kind::Fluid) {
+          S dp = s.eos.pressure(P.n[pr.j] / n0) - p_i;
+          if (correct) dp -= rho_g.dot(pr.r);
+          diff += dp * pr.w;
+        }
+      });
+      surface_[i] = s.free_surface.is_surface(count, n0);
+      rate_[i] = double(-P.n[k] * div_scale * div + diff_scale * diff);
+    });
+    operators::for_each_target(P.size(), boundary::fluid(kind), [&](std::size_t i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      P.n[k] += dt * S(rate_[i]);
+    });
+    finish(s, true);
+  }
+
+  parameters prm;
+
+ private:
+  // delta h c0 kappa 2d/(lambda n0), kappa = n0 / (rho0 c0^2), h = re / 2.
+  template <class St>
+  [[nodiscard]] typename St::S diffusion_scale(const St& s) const {
+    using S = typename St::S;
+    const S h = s.kernel.radius() / S(2);
+    const S c0 = s.eos.sound_speed();
+    return S(prm.delta) * h * c0 * (s.reference.n0 / (s.eos.density() * c0 * c0)) *
+           operators::laplacian_scale<St::D>(s.reference.n0, s.reference.lambda);
+  }
+
+  // p from the evolved n; 0 on the free surface (when known) and, unless
+  // kept, for negative values.
+  template <class St>
+  void finish(St& s, bool surface_known) const {
+    using S = typename St::S;
+    auto& P = s.particles;
+    const S n0 = s.reference.n0;
+    const bool clamp = !prm.keep_negative_pressure;
+    operators::for_each_target(P.size(), boundary::fluid(P.kind), [&](std::size_t i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      S p = s.eos.pressure(P.n[k] / n0);
+      if (surface_known && surface_[i]) {
+        p = 0;
+        P.n[k] = n0;
+      } else if (clamp && p < 0) p = 0;
+      P.p[k] = p;
+    });
+  }
+
+  std::vector<double> rate_;            // dn/dt of this step [1/s] (workspace)
+  std::vector<unsigned char> surface_;  // free-surface flags of this step (workspace)
+};
+
+}  // namespace mps::pressure

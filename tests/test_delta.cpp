@@ -1,0 +1,182 @@
+// The diffusive WC-MPS scheme and the wall pressure extrapolated from the
+// fluid: the diffusion vanishes on still water in the hydrostatic state and
+// conserves the fluid's total number density; the extrapolation gives every
+// solid particle rho0 g x its depth under an exactly hydrostatic fluid; still
+// water started hydrostatic stays at rest with the hydrostatic bed pressure; a restart is bit-identical (the
+// number density is state).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include "mps/mps.hpp"
+
+namespace {
+
+using Model = mps::delta_wc_mps_model<2>;
+constexpr double kH = 0.3, kWidth = 0.4, kRho = 1000, kG = 9.81;
+
+mps::Parameters<Model> still_params(double l0) {
+  mps::Parameters<Model> p;
+  p.spacing = l0;
+  return p;
+}
+
+mps::Solver<Model> still_tank(const mps::Parameters<Model>& prm) {
+  const mps::geometry::DamBreak<double> tank{.tank_length = kWidth, .tank_height = 1.2 * kH, .column_length = kWidth,
+                                             .column_height = kH};
+  auto p = prm;
+  auto particles = tank.prepare(p);
+  return mps::Solver<Model>(std::move(particles), p);
+}
+
+}  // namespace
+
+TEST_CASE("delta-WC-MPS: the model's defaults are the scheme's recommendations", "[pressure][delta]") {
+  const mps::Parameters<Model> p;
+  CHECK(p.integrator.artificial_viscosity == mps::pressure::DeltaWcMps::recommended_artificial_viscosity);
+  CHECK(p.integrator.corrected_gradient);
+  CHECK(p.integrator.shifting == mps::pressure::DeltaWcMps::recommended_shifting);
+  const mps::Parameters<mps::model<2>> wc;  // the paper's scheme keeps its own
+  CHECK(wc.integrator.artificial_viscosity == 0.1);
+  CHECK_FALSE(wc.integrator.corrected_gradient);
+  CHECK(wc.integrator.shifting == 0);
+}
+
+TEST_CASE("delta-WC-MPS: the diffusion is zero on still water in the hydrostatic state", "[pressure][delta]") {
+  auto sim = still_tank(still_params(0.02));
+  auto& s = sim.state();
+  const auto& P = s.particles;
+  // The initial number density follows the hydrostatic start: n = n0 EOS^-1(rho g depth).
+  double max_corrected = 0, max_plain = 0, scale = 0;
+  auto plain = s.pressure;
+  plain.prm.hydrostatic_correction = false;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != mps::Kind::Fluid) continue;
+    const auto k = Eigen::Index(i);
+    const double depth = kH - P.x(1, k);
+    REQUIRE(s.eos.pressure(P.n[k] / s.reference.n0) == Approx(kRho * kG * depth).epsilon(1e-9));
+    max_corrected = std::max(max_corrected, std::abs(s.pressure.diffusion(s, i)));
+    max_plain = std::max(max_plain, std::abs(plain.diffusion(s, i)));
+    // The size of one pair's term for a pressure difference of rho g l0.
+    scale = std::max(scale, std::abs(s.pressure.diffusion(s, i) - plain.diffusion(s, i)));
+  }
+  INFO("max |D| with the hydrostatic correction " << max_corrected << " 1/s, without " << max_plain << " 1/s");
+  // Without the correction the hydrostatic gradient is diffused where the
+  // fluid's support is one-sided (bed, surface); with it, round-off remains.
+  CHECK(max_plain > 1e-3 * scale);
+  CHECK(max_corrected <= 1e-9 * max_plain);
+}
+
+TEST_CASE("delta-WC-MPS: the diffusion conserves the total fluid number density", "[pressure][delta]") {
+  auto sim = still_tank(still_params(0.02));
+  auto& s = sim.state();
+  auto& P = s.particles;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.01, 0.01);
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == mps::Kind::Fluid) P.n[Eigen::Index(i)] *= 1 + jitter(rng);
+  double sum = 0, magnitude = 0;
+  std::size_t nonzero = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != mps::Kind::Fluid) continue;
+    const double d = s.pressure.diffusion(s, i);
+    sum += d;
+    magnitude += std::abs(d);
+    nonzero += d != 0;
+  }
+  INFO("sum D = " << sum << ", sum |D| = " << magnitude);
+  CHECK(nonzero == P.count(mps::Kind::Fluid));
+  CHECK(std::abs(sum) <= 1e-12 * magnitude);
+}
+
+TEST_CASE("fluid-extrapolated walls: every solid particle reads rho0 g x its depth under still water",
+          "[boundary][delta]") {
+  auto sim = still_tank(still_params(0.02));
+  auto& s = sim.state();
+  auto& P = s.particles;
+  // An exactly hydrostatic fluid field (the surface at y = H), then the boundary.
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == mps::Kind::Fluid) P.p[Eigen::Index(i)] = kRho * kG * (kH - P.x(1, Eigen::Index(i)));
+  s.boundary.update_pressure(s);
+  const double re = s.kernel.radius();
+  int checked = 0, dry = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] == mps::Kind::Fluid) continue;
+    const auto k = Eigen::Index(i);
+    const double y = P.x(1, k);
+    bool wet = false;
+    s.context().for_each_within(i, re, mps::boundary::fluid(P.kind), [&](auto, const auto&, double) { wet = true; });
+    if (!wet) {
+      CHECK(P.p[k] == 0);
+      ++dry;
+      continue;
+    }
+    if (y > kH) continue;  // above the surface the extrapolation is negative and clamped
+    ++checked;
+    CHECK(P.p[k] == Approx(kRho * kG * (kH - y)).epsilon(1e-10));
+  }
+  CHECK(checked > 100);
+  CHECK(dry > 0);
+}
+
+TEST_CASE("delta-WC-MPS: still water started hydrostatic stays at rest with the hydrostatic bed pressure",
+          "[pressure][delta][physics]") {
+  auto sim = still_tank(still_params(0.02));
+  const double rgH = kRho * kG * kH, l0 = 0.02;
+  double sum = 0, sum2 = 0;
+  int samples = 0;
+  sim.every(0.005, [&](const auto& s) {
+    if (s.time() < 0.25) return;
+    const auto& P = s.particles();
+    double p = 0;
+    int bed = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] == mps::Kind::Fluid && P.x(1, Eigen::Index(i)) < l0) p += P.p[Eigen::Index(i)], ++bed;
+    p /= bed;
+    sum += p, sum2 += p * p, ++samples;
+  });
+  sim.run_until(0.5);
+  const auto& P = sim.particles();
+  const double mean = sum / samples, sd = std::sqrt(std::max(0.0, sum2 / samples - mean * mean));
+  double speed = 0, top = 0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == mps::Kind::Fluid) {
+      speed += P.u.col(Eigen::Index(i)).norm();
+      top = std::max(top, P.x(1, Eigen::Index(i)));
+    }
+  speed /= double(P.count(mps::Kind::Fluid));
+  INFO("bed mean " << mean / rgH << " rho g H, std " << sd / rgH << ", mean speed " << speed / std::sqrt(kG * kH)
+                   << " sqrt(gH), top row at " << top << " m");
+  // The surface particles carry p = 0 at their centres, so the bed row reads
+  // rho g (top - l0/2) in equilibrium; the paper's WC-MPS gives 0.3 rho g H std here.
+  CHECK(mean == Approx(kRho * kG * (top - l0 / 2)).epsilon(0.02));
+  CHECK(sd <= 0.02 * rgH);
+  CHECK(speed <= 0.01 * std::sqrt(kG * kH));
+}
+
+TEST_CASE("delta-WC-MPS: a restart continues bit-identically (the number density is state)", "[pressure][delta][checkpoint]") {
+  const mps::geometry::DamBreak<double> d{.tank_length = 0.4, .tank_height = 0.3, .column_length = 0.1,
+                                          .column_height = 0.2};
+  const double l0 = 0.01;
+  auto make = [&] {
+    auto p = still_params(l0);
+    auto particles = d.prepare(p);
+    return mps::Solver<Model>(std::move(particles), p);
+  };
+  const auto dir = std::filesystem::temp_directory_path() / "mps_test_delta_checkpoint";
+  std::filesystem::create_directories(dir);
+  auto a = make();
+  a.run_until(0.02);
+  a.save_checkpoint(dir / "a.mpsc");
+  a.run_until(0.04);
+  auto b = make();
+  b.restore(dir / "a.mpsc");
+  b.run_until(0.04);
+  CHECK(b.steps() == a.steps());
+  CHECK((b.particles().x.array() == a.particles().x.array()).all());
+  CHECK((b.particles().n.array() == a.particles().n.array()).all());
+  CHECK((b.particles().p.array() == a.particles().p.array()).all());
+  std::filesystem::remove_all(dir);
+}
