@@ -268,8 +268,8 @@ TEST_CASE("parameters: one description lists every parameter once, with a unit a
       CHECK(!s.label.empty());
     });
   });
-  // case (3) + eos (2) + free surface (1) + turbulence (1) + pressure (1) + integrator (7) + neighbours (2)
-  CHECK(fields == 17);
+  // case (3) + eos (2) + free surface (1) + turbulence (1) + pressure (1) + integrator (10) + neighbours (2)
+  CHECK(fields == 20);
   CHECK(flags.count("dx") == 1);
   CHECK(flags.count("c0") == 1);
   CHECK(flags.count("keep-negative-pressure") == 1);

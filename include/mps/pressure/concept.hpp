@@ -12,9 +12,10 @@
 // The variants this slot is designed for:
 //  - pressure::WcMps: recount n* at x*, p from the equation of state (the
 //    paper's scheme, Shakibaeinia & Jin 2010);
-//  - a number density evolved by the continuity equation with a diffusion term
-//    (delta-SPH-like): update() integrates dn/dt = -n <div u*> + D over dt and
-//    applies the EOS; P.n is then state, and the checkpoint already saves it;
+//  - pressure::DeltaWcMps: the number density evolved by the continuity
+//    equation with a density-diffusion term (delta-SPH-like): update()
+//    integrates dn/dt = -n <div u*> + D over dt and applies the EOS; P.n is
+//    then state, and the checkpoint saves it;
 //  - an implicit (semi-implicit MPS) scheme: update() assembles and solves a
 //    pressure Poisson equation for p at x* (Koshizuka & Oka 1996), and its
 //    signal speed is 0, so dt follows the flow speed alone.
