@@ -36,6 +36,8 @@
 // density that goes with it, n = n0: the divergence of a particle with half a
 // neighbourhood is biased, and its evolved n would drift (measured: +3 % in
 // 1 s of still water), then kick the particle when it rejoins the bulk.
+// (surface_test = false: p from the evolved n everywhere, as in delta-SPH;
+// measured noisier here: Zhou P1 noise 0.58 against 0.28 rho g H at l0 = 0.02 m.)
 // Negative fluid pressures are clamped to zero unless keep_negative_pressure,
 // as in pressure::WcMps. The initial number density follows the particles'
 // initial pressure (n = n0 EOS^-1(p)): a case that starts in the hydrostatic
@@ -77,8 +79,13 @@ struct DeltaWcMps {
     double delta = 0.1;                   ///< diffusion coefficient delta [-]
     bool hydrostatic_correction = true;   ///< take the hydrostatic part out of the diffused pressure
     bool keep_negative_pressure = false;  ///< false: fluid p < 0 is set to 0
+    bool surface_test = true;             ///< beta-test surface particles get p = 0 and n = n0
     template <class V>
     void describe(V& v) {
+      v(Spec{.key = "surface_test", .flag = "surface-test",
+             .label = "free-surface particles (beta-test on the recounted n) get p = 0 and n = n0",
+             .note = "false: p from the evolved n everywhere"},
+        surface_test);
       v(Spec{.key = "delta", .flag = "delta", .label = "density diffusion coefficient (delta)",
              .note = "D = delta h c0 lap(n), h = re/2; 0 switches the diffusion off", .lo = 0, .hi = 1},
         delta);
@@ -182,7 +189,7 @@ struct DeltaWcMps {
           diff += dp * pr.w;
         }
       });
-      surface_[i] = s.free_surface.is_surface(count, n0);
+      surface_[i] = prm.surface_test && s.free_surface.is_surface(count, n0);
       rate_[i] = double(-P.n[k] * div_scale * div + diff_scale * diff);
     });
     operators::for_each_target(P.size(), boundary::fluid(kind), [&](std::size_t i) {
