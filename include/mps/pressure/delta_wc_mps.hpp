@@ -50,7 +50,10 @@
 // error on a disordered arrangement drives a slow circulation in still water
 // (measured at l0 = 0.02 m: mean speed 0.03 m/s after 2 s); the corrected
 // gradient removes that error for the hydrostatic field and shifting keeps
-// the arrangement regular (0.007 m/s, not growing).
+// the arrangement regular (0.007 m/s, not growing). Shifting coefficient
+// A = 0.01: at A = 0.02 the Zhou dam break at l0 = 0.015 m ejected a splash
+// particle from the domain with c0 = 25 and 35 m/s; at 0.01 and 0.005 it ran
+// through, and still water at l0 = 0.01 m is as quiet (std 0.6 % rho g H).
 
 #include <cmath>
 #include <sstream>
@@ -73,7 +76,7 @@ struct DeltaWcMps {
   /// The artificial viscosity this scheme recommends to the integrator.
   static constexpr double recommended_artificial_viscosity = 0.02;
   /// The particle shifting coefficient it recommends (integrators::FractionalStep::parameters::shifting).
-  static constexpr double recommended_shifting = 0.02;
+  static constexpr double recommended_shifting = 0.01;
 
   struct parameters {
     double delta = 0.1;                   ///< diffusion coefficient delta [-]
