@@ -69,6 +69,24 @@
 
 namespace mps::pressure {
 
+/// Pair term of the diffusion sum at particle i: sum += [p_j - p_i - rho0 g.r_ij] w_ij
+/// (the hydrostatic part left in when `correct` is false), p from the evolved n.
+template <class Eos, int D, std::floating_point S>
+struct DiffusionSum {
+  const Eos& eos;
+  const ScalarField<S>& n;
+  S n0, p_i;
+  Vec<D, S> rho_g;
+  bool correct;
+  S sum = 0;
+  template <class Pr>
+  void operator()(const Pr& pr) {
+    S dp = eos.pressure(n[pr.j] / n0) - p_i;
+    if (correct) dp -= rho_g.dot(pr.r);
+    sum += dp * pr.w;
+  }
+};
+
 struct DeltaWcMps {
   static constexpr std::string_view name =
       "diffusive WC-MPS: continuity equation + hydrostatic-consistent density diffusion "
@@ -150,14 +168,10 @@ struct DeltaWcMps {
     const auto& P = s.particles;
     const S n0 = s.reference.n0;
     const Vec<St::D, S> rho_g = s.eos.density() * s.params.gravity;
-    const S p_i = s.eos.pressure(P.n[static_cast<Eigen::Index>(i)] / n0);
-    S sum = 0;
-    c.for_each_pair(i, boundary::fluid(P.kind), [&](const auto& pr) {
-      S dp = s.eos.pressure(P.n[pr.j] / n0) - p_i;
-      if (prm.hydrostatic_correction) dp -= rho_g.dot(pr.r);
-      sum += dp * pr.w;
-    });
-    return diffusion_scale(s) * sum;
+    DiffusionSum<typename St::eos_type, St::D, S> diff{s.eos, P.n, n0, s.eos.pressure(P.n[static_cast<Eigen::Index>(i)] / n0),
+                                                       rho_g, prm.hydrostatic_correction};
+    c.for_each_pair(i, boundary::fluid(P.kind), diff);
+    return diffusion_scale(s) * diff.sum;
   }
 
   template <class St>
@@ -181,19 +195,15 @@ struct DeltaWcMps {
     operators::for_each_target(P.size(), boundary::fluid(kind), [&](std::size_t i) {
       const auto k = static_cast<Eigen::Index>(i);
       const Vec<St::D, S> u_i = P.u.col(k);
-      const S p_i = s.eos.pressure(P.n[k] / n0);
-      S count = 0, div = 0, diff = 0;
+      DiffusionSum<typename St::eos_type, St::D, S> diff{s.eos, P.n, n0, s.eos.pressure(P.n[k] / n0), rho_g, correct};
+      S count = 0, div = 0;
       c.for_each_pair(i, operators::All{}, [&](const auto& pr) {
         if (counted(pr.j)) count += pr.w;
         if (continuity(pr.j)) div += (P.u.col(pr.j) - u_i).dot(pr.r) * pr.w / pr.r2;
-        if (kind[pr.j] == Kind::Fluid) {
-          S dp = s.eos.pressure(P.n[pr.j] / n0) - p_i;
-          if (correct) dp -= rho_g.dot(pr.r);
-          diff += dp * pr.w;
-        }
+        if (kind[pr.j] == Kind::Fluid) diff(pr);
       });
       surface_[i] = prm.surface_test && s.free_surface.is_surface(count, n0);
-      rate_[i] = double(-P.n[k] * div_scale * div + diff_scale * diff);
+      rate_[i] = double(-P.n[k] * div_scale * div + diff_scale * diff.sum);
     });
     operators::for_each_target(P.size(), boundary::fluid(kind), [&](std::size_t i) {
       const auto k = static_cast<Eigen::Index>(i);
