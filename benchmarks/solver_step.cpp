@@ -64,7 +64,6 @@ static void Step(benchmark::State& st) {
   st.counters["bytes/particle"] = double(rss1 - rss0) / n;
   st.counters["allocs/step"] = double(allocs) / steps;
   st.counters["neighbors_s"] = (after.neighbors - before.neighbors) / steps;
-  st.counters["turbulence_s"] = (after.turbulence - before.turbulence) / steps;
   st.counters["prediction_s"] = (after.prediction - before.prediction) / steps;
   st.counters["pressure_s"] = (after.pressure - before.pressure) / steps;
   st.counters["correction_s"] = (after.correction - before.correction) / steps;

@@ -133,6 +133,34 @@ TEST_CASE("operators are not exact on a jittered lattice (the exactness test can
   CHECK(worst > 1e-3);
 }
 
+TEST_CASE("one-pass minimum gradient equals the gradient about phi_hat found first", "[operators]") {
+  // A jittered lattice and a field with a sharp local minimum, so that phi_hat
+  // differs from phi_i and the shift term (phi_hat - phi_i) sum w r / r^2 is not small.
+  const Cubic<double> w(3.1 * 0.01);
+  const auto ref = mps::kernels::lattice_reference<2>(w, 0.01);
+  const auto patch = make_patch<2>(w, 0.01, 0.2);
+  const auto& x = patch.x;
+  mps::ScalarField<> phi(x.cols());
+  for (Eigen::Index i = 0; i < x.cols(); ++i) phi[i] = 5000.0 + 900.0 * std::sin(300.0 * x(0, i)) * std::cos(170.0 * x(1, i));
+  const mps::operators::Context<2, double, Cubic<double>> c{x, patch.nl, w, ref.n0, ref.lambda};
+  mps::VecField<2> gmin;
+  mps::operators::gradient_min(c, phi, gmin);
+  const double re2 = w.radius() * w.radius();
+  double largest_shift = 0;
+  for (auto i : patch.interior) {
+    // Brute force: phi_hat over the neighbours within re, then the plain sum about it.
+    double hat = phi[Eigen::Index(i)];
+    for (auto j : patch.nl[i])
+      if ((x.col(j) - x.col(Eigen::Index(i))).squaredNorm() < re2) hat = std::min(hat, phi[j]);
+    mps::operators::GradientSum<2, double> g{phi, hat};
+    c.for_each_pair(i, mps::operators::All{}, g);
+    const mps::Vec<2> expect = mps::operators::gradient_scale<2>(ref.n0) * g.sum;
+    CHECK((gmin.col(Eigen::Index(i)) - expect).norm() <= 1e-12 * (expect.norm() + phi.maxCoeff() / 0.01));
+    largest_shift = std::max(largest_shift, phi[Eigen::Index(i)] - hat);
+  }
+  CHECK(largest_shift > 100.0);  // the minimum form is exercised
+}
+
 TEST_CASE("filters: targets get a value, only admitted neighbours contribute", "[operators]") {
   const Cubic<double> w(2.1 * 0.01);
   const auto patch = make_patch<2>(w, 0.01);

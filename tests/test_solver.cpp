@@ -331,3 +331,56 @@ TEST_CASE("checkpoints restore bit-identically and refuse other parameters, nami
   CHECK_THROWS_WITH(e.restore(dir / "a.mpsc"), Catch::Contains("was written with eos 'Tait'"));
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("collision guard: approaching pairs closer than 0.6 l0 rebound with the restitution", "[solver][collision]") {
+  // Koshizuka et al. (1998): the approaching part of the relative normal
+  // velocity is removed and (1 + e) of it reversed, shared equally between two
+  // fluid particles; a solid neighbour takes no share. No forces otherwise
+  // (no gravity, no viscosity, isolated particles are free-surface, p = 0), so
+  // after one step the normal velocities are exactly the rebound ones and the
+  // tangential ones are untouched.
+  const double l0 = 0.01, e = 0.2;
+  mps::Particles<2> P;
+  P.add({mps::Vec<2>(0.5, 0.5), mps::Vec<2>(0.5 + 0.5 * l0, 0.5)}, mps::Kind::Fluid);  // head-on pair
+  P.add({mps::Vec<2>(0.2, 0.5)}, mps::Kind::Fluid);                                   // towards the wall particle
+  P.add({mps::Vec<2>(0.8, 0.5), mps::Vec<2>(0.8 + 0.7 * l0, 0.5)}, mps::Kind::Fluid);  // beyond 0.6 l0
+  P.add({mps::Vec<2>(0.2, 0.5 - 0.5 * l0)}, mps::Kind::Wall);
+  P.u.col(0) = mps::Vec<2>(1, 0);
+  P.u.col(1) = mps::Vec<2>(-1, 0);
+  P.u.col(2) = mps::Vec<2>(0.3, -1);
+  P.u.col(3) = mps::Vec<2>(1, 0);
+  P.u.col(4) = mps::Vec<2>(-1, 0);
+  Params p;
+  p.spacing = l0;
+  p.gravity = mps::Vec<2>::Zero();
+  p.integrator.viscosity = 0;
+  p.integrator.artificial_viscosity = 0;
+  p.integrator.restitution = e;
+  p.turbulence.smagorinsky = 0;
+  p.eos.sound_speed = 20;
+  p.domain_lo = mps::Vec<2>(0, 0);
+  p.domain_hi = mps::Vec<2>(1, 1);
+  mps::Solver<mps::model<2>> sim(std::move(P), p);
+  sim.step();
+  const auto& Q = sim.particles();
+  auto u = [&](std::int64_t id) -> mps::Vec<2> {
+    for (std::size_t i = 0; i < Q.size(); ++i)
+      if (Q.id[i] == id) return Q.u.col(Eigen::Index(i));
+    FAIL("no particle id " << id);
+    return {};
+  };
+  CHECK(u(0).x() == Approx(-e).margin(1e-12));
+  CHECK(u(1).x() == Approx(e).margin(1e-12));
+  CHECK(u(0).y() == 0);
+  // Towards the wall particle: the normal is the line between them at the
+  // moved position (the tangential speed has tilted it slightly).
+  const mps::Vec<2> uc(0.3, -1), r = mps::Vec<2>(0.2, 0.5 - 0.5 * l0) - (mps::Vec<2>(0.2, 0.5) + sim.dt() * uc);
+  const mps::Vec<2> expect_c = uc + (1 + e) * ((-uc).dot(r) / r.squaredNorm()) * r;
+  CHECK((u(2) - expect_c).norm() <= 1e-12);
+  CHECK(r.normalized().dot(u(2)) == Approx(-e * r.normalized().dot(uc)).epsilon(1e-12));  // rebound
+  CHECK(u(2).x() > 0.3);
+  CHECK(u(5).isZero());  // the wall particle is not moved
+  // 0.7 l0 apart, approaching: left alone this step.
+  CHECK(u(3).x() == Approx(1).margin(1e-12));
+  CHECK(u(4).x() == Approx(-1).margin(1e-12));
+}

@@ -66,6 +66,8 @@ struct State {
 
   ScalarField<S> nu_t;  ///< eddy viscosity [m^2/s]
   VecField<D, S> work;  ///< per-particle vector workspace (accelerations, corrections)
+  /// Per-thread workspace of the integrator: (i, j) index pairs, flattened.
+  std::vector<std::vector<Index>> close_pairs;
 
   S time = 0;  ///< [s]
   long step = 0;
@@ -73,7 +75,7 @@ struct State {
 
   /// Wall-clock seconds spent in each pass of the step, summed over the run.
   struct PassSeconds {
-    double neighbors = 0, turbulence = 0, prediction = 0, pressure = 0, correction = 0, collision = 0, checks = 0;
+    double neighbors = 0, prediction = 0, pressure = 0, correction = 0, collision = 0, checks = 0;
   } pass_seconds;
 
   /// Adds the time since `since` to `slot` and restarts the clock.

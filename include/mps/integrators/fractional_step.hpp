@@ -39,6 +39,10 @@
 #include <sstream>
 #include <string_view>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
@@ -198,23 +202,33 @@ struct FractionalStep {
     refresh_neighbors(s);
     St::lap(T.neighbors, clock);
     const auto c = s.context();
-    if constexpr (St::turbulence_type::enabled)
-      s.turbulence.eddy_viscosity(c, P.u, l0, fluid, boundary::participants<B, Use::velocity_gradient>(kind), s.nu_t);
-    St::lap(T.turbulence, clock);
     const S lap_scale = operators::laplacian_scale<D>(n0, s.reference.lambda);
     const Vec<D, S> g = s.params.gravity;
     const S nu0 = S(prm.viscosity);
     const S nu_art = artificial_kinematic_viscosity<D>(S(s.pressure.signal_speed(s)), l0);
     const auto viscous = boundary::participants<B, Use::viscosity>(kind);
     const auto artificial = boundary::participants<B, Use::artificial_viscosity>(kind);
+    const auto gradient = boundary::participants<B, Use::velocity_gradient>(kind);
+    constexpr bool turbulent = St::turbulence_type::enabled;
+    const auto either = [&](std::size_t j) { return viscous(j) || (turbulent && gradient(j)); };
+    // One pass over the pairs at x^n: the eddy viscosity's velocity gradient and
+    // the viscous Laplacians read the same neighbours and velocities, and
+    // nu_t,i enters only particle i's own viscous term.
     operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
+      auto grad = s.turbulence.pair_term(P.u, i);
       operators::LaplacianSum<VecField<D, S>> lap(P.u, i), lap_art(P.u, i);
-      c.for_each_pair(i, viscous, [&](const auto& p) {
-        lap(p);
-        if (artificial(p.j)) lap_art(p);
+      c.for_each_pair(i, either, [&](const auto& p) {
+        if constexpr (turbulent)
+          if (gradient(p.j)) grad(p);
+        if (viscous(p.j)) {
+          lap(p);
+          if (artificial(p.j)) lap_art(p);
+        }
       });
       const auto k = static_cast<Eigen::Index>(i);
-      s.work.col(k) = dt * (lap_scale * ((nu0 + s.nu_t[k]) * lap.sum + nu_art * lap_art.sum) + g);
+      const S nu_t = s.turbulence.eddy_viscosity(grad, n0, l0);
+      s.nu_t[k] = nu_t;
+      s.work.col(k) = dt * (lap_scale * ((nu0 + nu_t) * lap.sum + nu_art * lap_art.sum) + g);
     });
     operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
       const auto k = static_cast<Eigen::Index>(i);
@@ -235,16 +249,36 @@ struct FractionalStep {
     // (-dt/rho0) times the gradient's d/n0, folded into one factor.
     const S grad_scale = -dt / s.eos.density() * S(D) / n0;
     const auto pressured = boundary::participants<B, Use::pressure_gradient>(kind);
+    const auto colliding = boundary::participants<B, Use::collision>(kind);
     const bool corrected = prm.corrected_gradient;
     const S moment_scale = S(D) / n0;
+    // The collision guard acts on the pairs closer than `col` at the corrected
+    // positions. The correction moves a particle by dt |u'|, so such a pair was
+    // closer than col + 2 dt max|u'| at x*: this pass records the pairs closer
+    // than col + margin, and the guard examines only those when
+    // 2 dt max|u'| <= margin (else, rarely, every pair of the list).
+    const S col = S(prm.collision_over_l0) * l0;
+    const S margin = std::min(S(0.1) * l0, c.w.radius() - col);
+    const S capture2 = col > 0 && margin > 0 ? (col + margin) * (col + margin) : S(-1);
+    auto& close = s.close_pairs;
+    close.resize(static_cast<std::size_t>(max_threads()));
+    for (auto& v : close) v.clear();
+    const auto admitted = [&](std::size_t j) { return pressured(j) || colliding(j); };
     operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
-      operators::GradientSum<D, S> grad{P.p, operators::neighbourhood_min(c, i, P.p, pressured)};
+      auto& mine = close[static_cast<std::size_t>(thread_id())];
+      operators::MinimumGradientSum<D, S> grad(P.p, i);
       operators::MomentSum<D, S> moment;
-      c.for_each_pair(i, pressured, [&](const auto& p) {
-        grad(p);
-        if (corrected) moment(p);
+      c.for_each_pair(i, admitted, [&](const auto& p) {
+        if (pressured(p.j)) {
+          grad(p);
+          if (corrected) moment(p);
+        }
+        if (p.r2 < capture2 && colliding(p.j)) {
+          mine.push_back(static_cast<Index>(i));
+          mine.push_back(p.j);
+        }
       });
-      Vec<D, S> g = grad_scale * grad.sum;
+      Vec<D, S> g = grad_scale * grad.sum();
       if (corrected) {
         const Eigen::Matrix<S, D, D> A = moment_scale * moment.sum;
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix<S, D, D>> eig;
@@ -253,27 +287,55 @@ struct FractionalStep {
       }
       s.work.col(static_cast<Eigen::Index>(i)) = g;
     });
-    apply_correction(s, dt);
+    const S moved = dt * std::sqrt(apply_correction(s, dt));
     St::lap(T.correction, clock);
 
     // --- collision guard (Koshizuka et al. 1998) ---------------------------
-    const S col = S(prm.collision_over_l0) * l0;
     if (col > 0) {
       const S e = S(prm.restitution);
-      const auto colliding = boundary::participants<B, Use::collision>(kind);
-      operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
-        const auto k = static_cast<Eigen::Index>(i);
-        const Vec<D, S> ui = P.u.col(k);
-        Vec<D, S> du = Vec<D, S>::Zero();
-        c.for_each_within(i, col, colliding, [&](Index j, const Vec<D, S>& r, S r2) {
-          if (r2 == S(0)) return;
-          const S approach = (P.u.col(j) - ui).dot(r) / r2;  // < 0 when closing in
-          if (approach >= 0) return;
-          du += (S(B::collision_share(kind[j])) * (S(1) + e) * approach) * r;
+      const S col2 = col * col;
+      // The impulse on i from one neighbour j at the corrected positions.
+      const auto impulse = [&](std::size_t i, Index j, Vec<D, S>& du) {
+        const Vec<D, S> r = P.x.col(j) - P.x.col(static_cast<Eigen::Index>(i));
+        const S r2 = r.squaredNorm();
+        if (!(r2 < col2) || r2 == S(0)) return;
+        const S approach = (P.u.col(j) - P.u.col(static_cast<Eigen::Index>(i))).dot(r) / r2;  // < 0 when closing in
+        if (approach >= 0) return;
+        du += (S(B::collision_share(kind[j])) * (S(1) + e) * approach) * r;
+      };
+      if (S(2) * moved <= margin && capture2 > 0) {
+        // Per thread: runs of (i, j) with the same i, in list order.
+        const auto each_run = [&](auto&& f) {
+          const auto nt = static_cast<std::ptrdiff_t>(close.size());
+#pragma omp parallel for schedule(static, 1)
+          for (std::ptrdiff_t t = 0; t < nt; ++t) {
+            const auto& v = close[static_cast<std::size_t>(t)];
+            for (std::size_t a = 0; a < v.size();) {
+              std::size_t b = a;
+              while (b < v.size() && v[b] == v[a]) b += 2;
+              f(static_cast<std::size_t>(v[a]), a, b, v);
+              a = b;
+            }
+          }
+        };
+        each_run([&](std::size_t i, std::size_t a, std::size_t b, const std::vector<Index>& v) {
+          Vec<D, S> du = Vec<D, S>::Zero();
+          for (std::size_t q = a; q < b; q += 2) impulse(i, v[q + 1], du);
+          s.work.col(static_cast<Eigen::Index>(i)) = du;
         });
-        s.work.col(k) = du;
-      });
-      apply_correction(s, dt);
+        each_run([&](std::size_t i, std::size_t, std::size_t, const std::vector<Index>&) {
+          const auto k = static_cast<Eigen::Index>(i);
+          P.u.col(k) += s.work.col(k);
+          P.x.col(k) += dt * s.work.col(k);
+        });
+      } else {
+        operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
+          Vec<D, S> du = Vec<D, S>::Zero();
+          c.for_each_within(i, col, colliding, [&](Index j, const Vec<D, S>&, S) { impulse(i, j, du); });
+          s.work.col(static_cast<Eigen::Index>(i)) = du;
+        });
+        apply_correction(s, dt);
+      }
     }
     St::lap(T.collision, clock);
 
@@ -304,15 +366,36 @@ struct FractionalStep {
   parameters prm;
 
  private:
-  // u += work, x += dt work for the fluid.
+  // u += work, x += dt work for the fluid; returns the largest |work|^2.
   template <class St>
-  static void apply_correction(St& s, typename St::S dt) {
+  static typename St::S apply_correction(St& s, typename St::S dt) {
+    using S = typename St::S;
     auto& P = s.particles;
-    operators::for_each_target(P.size(), boundary::fluid(P.kind), [&](std::size_t i) {
-      const auto k = static_cast<Eigen::Index>(i);
+    const auto n = static_cast<std::ptrdiff_t>(P.size());
+    S largest = 0;
+#pragma omp parallel for schedule(static) reduction(max : largest)
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+      if (P.kind[static_cast<std::size_t>(k)] != Kind::Fluid) continue;
       P.u.col(k) += s.work.col(k);
       P.x.col(k) += dt * s.work.col(k);
-    });
+      largest = std::max(largest, s.work.col(k).squaredNorm());
+    }
+    return largest;
+  }
+
+  static int max_threads() noexcept {
+#ifdef _OPENMP
+    return omp_get_max_threads();
+#else
+    return 1;
+#endif
+  }
+  static int thread_id() noexcept {
+#ifdef _OPENMP
+    return omp_get_thread_num();
+#else
+    return 0;
+#endif
   }
 };
 

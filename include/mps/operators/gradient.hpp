@@ -33,6 +33,32 @@ struct GradientSum {
   }
 };
 
+/// Pair term of the minimum-form gradient (Koshizuka et al. 1998) in one
+/// pass: phi_hat_i is not known before the last neighbour, so the pass sums
+/// about phi_i and the sum of the weights, and sum() shifts the reference:
+///   sum_j (phi_j - phi_hat) w r / r^2 = sum_j (phi_j - phi_i) w r / r^2 - (phi_hat - phi_i) sum_j w r / r^2.
+/// The same value as GradientSum about phi_hat up to rounding, without the
+/// extra pass over the neighbours that finds phi_hat first.
+template <int D, std::floating_point S>
+struct MinimumGradientSum {
+  const ScalarField<S>& phi;
+  S phi_i, phi_hat;
+  Vec<D, S> about_i = Vec<D, S>::Zero();
+  Vec<D, S> weights = Vec<D, S>::Zero();
+
+  MinimumGradientSum(const ScalarField<S>& f, std::size_t i)
+      : phi(f), phi_i(f[static_cast<Eigen::Index>(i)]), phi_hat(phi_i) {}
+  template <class P>
+  void operator()(const P& p) {
+    const S pj = phi[p.j];
+    const Vec<D, S> wr = (p.w / p.r2) * p.r;
+    about_i += (pj - phi_i) * wr;
+    weights += wr;
+    phi_hat = std::min(phi_hat, pj);
+  }
+  [[nodiscard]] Vec<D, S> sum() const { return about_i - (phi_hat - phi_i) * weights; }
+};
+
 /// Pair term of the gradient of a vector field u at particle i, a D x D tensor
 /// (row a: grad u_a): sum += (w_ij / r_ij^2) (u_j - u_i) r_ij^T.
 template <int D, std::floating_point S>
@@ -62,15 +88,6 @@ struct MomentSum {
   }
 };
 
-/// phi_hat_i = min(phi_i, phi_j) over the neighbours `take` admits within re.
-template <class Ctx, ParticleFilter F>
-[[nodiscard]] typename Ctx::scalar neighbourhood_min(const Ctx& c, std::size_t i, const ScalarField<typename Ctx::scalar>& phi,
-                                                     const F& take) {
-  auto m = phi[static_cast<Eigen::Index>(i)];
-  c.for_each_within(i, c.w.radius(), take, [&](Index j, const auto&, auto) { m = std::min(m, phi[j]); });
-  return m;
-}
-
 /// <grad phi>_i of every target (zero for the others) over the neighbours `take` admits.
 template <class Ctx, ParticleFilter T = All, ParticleFilter F = All>
 void gradient(const Ctx& c, const ScalarField<typename Ctx::scalar>& phi, VecField<Ctx::dimension, typename Ctx::scalar>& out,
@@ -95,9 +112,9 @@ void gradient_min(const Ctx& c, const ScalarField<typename Ctx::scalar>& phi,
   const S scale = gradient_scale<D>(c.n0);
   out.setZero(D, static_cast<Eigen::Index>(c.size()));
   for_each_target(c.size(), targets, [&](std::size_t i) {
-    GradientSum<D, S> g{phi, neighbourhood_min(c, i, phi, take)};
+    MinimumGradientSum<D, S> g(phi, i);
     c.for_each_pair(i, take, g);
-    out.col(static_cast<Eigen::Index>(i)) = scale * g.sum;
+    out.col(static_cast<Eigen::Index>(i)) = scale * g.sum();
   });
 }
 

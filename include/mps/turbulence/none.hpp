@@ -1,10 +1,12 @@
 #pragma once
 // No turbulence model: the viscosity is the molecular one only.
 
+#include <concepts>
+#include <cstddef>
 #include <string_view>
 
 #include "mps/core/parameter.hpp"
-#include "mps/operators/context.hpp"
+#include "mps/core/vec.hpp"
 
 namespace mps::turbulence {
 
@@ -15,10 +17,19 @@ struct None {
 
   explicit constexpr None(const parameters& = {}) noexcept {}
 
-  template <class Ctx, operators::ParticleFilter T, operators::ParticleFilter F>
-  void eddy_viscosity(const Ctx& c, const VecField<Ctx::dimension, typename Ctx::scalar>&, typename Ctx::scalar,
-                      const T&, const F&, ScalarField<typename Ctx::scalar>& nu_t) const {
-    nu_t.setZero(static_cast<Eigen::Index>(c.size()));
+  /// Sums nothing.
+  struct Term {
+    template <class P>
+    constexpr void operator()(const P&) const noexcept {}
+  };
+
+  template <int D, std::floating_point S>
+  [[nodiscard]] constexpr Term pair_term(const VecField<D, S>&, std::size_t) const noexcept {
+    return {};
+  }
+  template <std::floating_point S>
+  [[nodiscard]] constexpr S eddy_viscosity(const Term&, S, S) const noexcept {
+    return S(0);
   }
 };
 

@@ -7,6 +7,8 @@
 // Cs; 0.12 is in the range 0.1-0.2 used in the literature.
 
 #include <cmath>
+#include <concepts>
+#include <cstddef>
 #include <string_view>
 
 #include "mps/core/parameter.hpp"
@@ -30,24 +32,20 @@ struct SpsSmagorinsky {
   SpsSmagorinsky() : SpsSmagorinsky(parameters{}) {}
   explicit SpsSmagorinsky(const parameters& p) : cs(p.smagorinsky) { validate_fields(p, name); }
 
-  /// Eddy viscosity [m^2/s] of every target (0 for the others); the velocity
-  /// gradient takes the neighbours `take` admits (walls carry their own velocity).
-  template <class Ctx, operators::ParticleFilter T, operators::ParticleFilter F>
-  void eddy_viscosity(const Ctx& c, const VecField<Ctx::dimension, typename Ctx::scalar>& u, typename Ctx::scalar l0,
-                      const T& targets, const F& take, ScalarField<typename Ctx::scalar>& nu_t) const {
-    constexpr int D = Ctx::dimension;
-    using S = typename Ctx::scalar;
-    nu_t.setZero(static_cast<Eigen::Index>(c.size()));
-    const S scale = operators::gradient_scale<D>(c.n0);
+  /// The pair term: the MPS gradient of the velocity, over the neighbours
+  /// the boundary admits for it (walls carry their own velocity).
+  template <int D, std::floating_point S>
+  [[nodiscard]] operators::TensorGradientSum<D, S> pair_term(const VecField<D, S>& u, std::size_t i) const {
+    return {u, i};
+  }
+
+  /// nu_t,i [m^2/s] from the summed velocity gradient.
+  template <int D, std::floating_point S>
+  [[nodiscard]] S eddy_viscosity(const operators::TensorGradientSum<D, S>& g, S n0, S l0) const {
+    const Eigen::Matrix<S, D, D> grad = g.sum * operators::gradient_scale<D>(n0);
+    const Eigen::Matrix<S, D, D> strain = S(0.5) * (grad + grad.transpose());
     const S cl = S(cs) * l0;
-    const S c2 = cl * cl;
-    operators::for_each_target(c.size(), targets, [&](std::size_t i) {
-      operators::TensorGradientSum<D, S> g(u, i);
-      c.for_each_pair(i, take, g);
-      const Eigen::Matrix<S, D, D> grad = g.sum * scale;
-      const Eigen::Matrix<S, D, D> strain = S(0.5) * (grad + grad.transpose());
-      nu_t[static_cast<Eigen::Index>(i)] = c2 * std::sqrt(S(2) * strain.squaredNorm());
-    });
+    return cl * cl * std::sqrt(S(2) * strain.squaredNorm());
   }
 
   double cs;
