@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <concepts>
 #include <cstdlib>
 #include <fstream>
 #include <new>
@@ -38,18 +39,20 @@ void* operator new(std::size_t n) {
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
+template <std::floating_point S>
 static void Step(benchmark::State& st) {
+  using Model = mps::model<2, S>;
   const double target = double(st.range(0));
   const double ratio = double(st.range(1)) / 10.0;
   const double l0 = 0.6 / std::round(0.6 / std::sqrt(0.72 / target));  // ~target fluid particles
-  const mps::geometry::DamBreak<double> dam{.tank_length = 3.22, .tank_height = 1.0, .column_length = 1.2,
-                                            .column_height = 0.6};
-  mps::Parameters<mps::model<2>> p;
-  p.spacing = l0;
-  p.re_over_l0 = ratio;
+  const mps::geometry::DamBreak<S> dam{.tank_length = S(3.22), .tank_height = S(1.0), .column_length = S(1.2),
+                                       .column_height = S(0.6)};
+  mps::Parameters<Model> p;
+  p.spacing = S(l0);
+  p.re_over_l0 = S(ratio);
   const long rss0 = rss_bytes();
   auto particles = dam.prepare(p);
-  mps::Solver<mps::model<2>> sim(std::move(particles), p);
+  mps::Solver<Model> sim(std::move(particles), p);
   for (int k = 0; k < 20; ++k) sim.step();
   const long rss1 = rss_bytes();
   const auto n = double(sim.particles().size());
@@ -61,6 +64,9 @@ static void Step(benchmark::State& st) {
   const double steps = double(st.iterations());
   st.SetItemsProcessed(std::int64_t(n * steps));
   st.counters["particles"] = n;
+  const auto fluid = double(sim.particles().count(mps::Kind::Fluid));
+  st.counters["fluid_particles"] = fluid;
+  st.counters["fluid_steps/s"] = benchmark::Counter(fluid * steps, benchmark::Counter::kIsRate);
   st.counters["bytes/particle"] = double(rss1 - rss0) / n;
   st.counters["allocs/step"] = double(allocs) / steps;
   st.counters["neighbors_s"] = (after.neighbors - before.neighbors) / steps;
@@ -71,7 +77,15 @@ static void Step(benchmark::State& st) {
   st.counters["checks_s"] = (after.checks - before.checks) / steps;
 }
 
-BENCHMARK(Step)
+BENCHMARK(Step<double>)
+    ->Name("Step")
+    ->ArgsProduct({{10000, 100000, 1000000}, {21, 31}})
+    ->ArgNames({"N", "re_x10"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+BENCHMARK(Step<float>)
+    ->Name("StepFloat")
     ->ArgsProduct({{10000, 100000, 1000000}, {21, 31}})
     ->ArgNames({"N", "re_x10"})
     ->Unit(benchmark::kMillisecond)

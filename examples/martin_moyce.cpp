@@ -38,8 +38,9 @@ int main(int argc, char** argv) {
       mps::harness::Run<Sim> run("martin_moyce", sim, setup.o);
       run.probes({"t_s", "front_m", "column_height_m", "T", "Z", "tau", "H"}, [=](const Sim& s) {
         const double t = s.time();
-        const double front = mps::probes::surge_front(s.particles(), l0);
-        const double h = mps::probes::water_level(s.particles(), 0.0, 2 * l0, l0);
+        using S = typename std::remove_cvref_t<decltype(prm)>::S;
+        const double front = mps::probes::surge_front(s.particles(), S(l0));
+        const double h = mps::probes::water_level(s.particles(), S(0), S(2 * l0), S(l0));
         return std::vector<double>{t, front, h, t * std::sqrt(n2 * g / a), front / a, t * std::sqrt(g / a), h / height};
       }, 0.002);
       run.record(mps::io::JsonObject().set("n2", n2).set("a_m", a).set("column_height_m", height).set(

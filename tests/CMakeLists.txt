@@ -147,6 +147,11 @@ add_test(NAME implicit_convergence_failure
   COMMAND hydrostatic --dx 0.05 --end-time 0.1 --scheme implicit-mps --max-iterations 1 --out ${_out}/implicit_fail)
 set_tests_properties(implicit_convergence_failure PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "pressure Poisson equation not solved at step 0, t = 0 s: 1 conjugate-gradient iterations \\(cap 1\\)")
+# WC-MPS in single precision (model<2, float>) on the same quick cases.
+mps_run_and_check(martin_moyce_quick_float case mm_quick_float
+  RUN martin_moyce --n2 2 --dx 0.005715 --end-time 0.1 --precision float
+  CHECK ${_val}/check_martin_moyce.py quick ${_out}/mm_quick_float)
+mps_case_test(zhou_float zhou zhou --dx 0.03 --end-time 1.2 --precision float)
 mps_case_test(janosi_no_gate front janosi_wet_bed --dx 0.01 --end-time 0.25 --no-gate --downstream-depth 0.018)
 mps_case_test(larocque front larocque --dx 0.03 --end-time 0.5)
 mps_case_test(zhou zhou zhou --dx 0.03 --end-time 1.2)

@@ -84,6 +84,8 @@ inline void add_dam_break_flags(CLI::App& cli, DamBreakCase& c) {
 template <class Params>
 int run_dam_break(const std::string& name, const DamBreakCase& c, Params& prm, const mps::harness::RunOptions& o) {
   using Sim = SimOf<Params>;
+  using S = typename Params::S;  // the model's scalar: probes take their arguments in it
+  using V = mps::Vec<2, S>;
   const auto& dam = c.dam;
   for (double g : c.gauges)
     if (g > dam.tank_length)
@@ -94,9 +96,11 @@ int run_dam_break(const std::string& name, const DamBreakCase& c, Params& prm, c
       throw mps::InvalidArgument("--pressure-sensor: y = " + std::to_string(y) + " m is above the tank walls (" +
                                  std::to_string(dam.tank_height) + " m)");
   auto particles = prepare(prm, dam);  // fills in c0 and the fluid region first
-  Sim sim(std::move(particles), prm, dam.moving_walls());
+  Sim sim(std::move(particles), prm, dam.template as<S>().moving_walls());
   mps::harness::Run<Sim> run(name, sim, o);
   const double l0 = prm.spacing;
+  const S ls = prm.spacing;
+  const auto level = [&](const auto& P, double x0, double x1) { return double(mps::probes::water_level(P, S(x0), S(x1), ls)); };
 
   std::vector<std::string> cols{"t_s"};
   if (c.front) cols.push_back("front_m");
@@ -109,23 +113,23 @@ int run_dam_break(const std::string& name, const DamBreakCase& c, Params& prm, c
   const double h1 = dam.downstream_depth;
   const double bore_level = h1 + std::max(3 * l0, 0.25 * (dam.column_height - h1));
   auto front = [&](const Sim& s) {
-    if (h1 <= 0) return mps::probes::surge_front(s.particles(), l0);
+    if (h1 <= 0) return double(mps::probes::surge_front(s.particles(), ls));
     double x = 0;
     for (double xs = 0; xs < dam.tank_length; xs += 2 * l0)
-      if (mps::probes::water_level(s.particles(), xs, xs + 2 * l0, l0) > bore_level) x = xs + 2 * l0;
+      if (level(s.particles(), xs, xs + 2 * l0) > bore_level) x = xs + 2 * l0;
     return x;
   };
   run.probes(cols, [&](const Sim& s) {
     std::vector<double> row{double(s.time())};
     if (c.front) row.push_back(front(s));
-    for (double g : c.gauges) row.push_back(mps::probes::water_level(s.particles(), g - l0, g + l0, l0));
+    for (double g : c.gauges) row.push_back(level(s.particles(), g - l0, g + l0));
     for (double y : c.sensors)
-      row.push_back(mps::probes::mean_pressure(s.particles(), mps::Vec<2>(dam.tank_length, y - c.sensor_diameter / 2),
-                                               mps::Vec<2>(dam.tank_length + l0, y + c.sensor_diameter / 2),
+      row.push_back(mps::probes::mean_pressure(s.particles(), V(S(dam.tank_length), S(y - c.sensor_diameter / 2)),
+                                               V(S(dam.tank_length + l0), S(y + c.sensor_diameter / 2)),
                                                mps::Kind::Wall));
     for (const auto& f : c.face_sensors)
-      row.push_back(mps::probes::face_pressure(s.particles(), s.state().kernel, mps::Vec<2>(dam.tank_length, f.y0),
-                                               mps::Vec<2>(dam.tank_length, f.y1), l0, s.reference().n0));
+      row.push_back(mps::probes::face_pressure(s.particles(), s.state().kernel, V(S(dam.tank_length), S(f.y0)),
+                                               V(S(dam.tank_length), S(f.y1)), ls, s.reference().n0));
     return row;
   }, c.default_probe_every);
 
@@ -150,7 +154,7 @@ int run_dam_break(const std::string& name, const DamBreakCase& c, Params& prm, c
     const auto& P = s.particles();
     while (profiles && next_profile < ptimes.size() && t >= ptimes[next_profile] - 1e-12) {
       for (double xs = 0; xs + 2 * l0 <= dam.tank_length + 1e-12; xs += 2 * l0)
-        profiles->row({t, xs + l0, mps::probes::water_level(P, xs, xs + 2 * l0, l0)});
+        profiles->row({t, xs + l0, level(P, xs, xs + 2 * l0)});
       ++next_profile;
     }
     while (velocities && next_velocity < c.velocity_times.size() && t >= c.velocity_times[next_velocity] - 1e-12) {

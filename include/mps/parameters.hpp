@@ -127,7 +127,7 @@ struct Parameters {
 };
 
 /// Copies every described parameter that `to` shares with `from` (same slot
-/// and key, same type) for which `take(slot, spec, from_value, to_value)` is true.
+/// and key, same type, or both floating point) for which `take(slot, spec, from_value, to_value)` is true.
 template <class A, class B, class Take>
 void copy_shared_fields(const Parameters<A>& from, Parameters<B>& to, Take&& take) {
   to.for_each_part([&](std::string_view slot, std::string_view, auto& dst) {
@@ -135,8 +135,14 @@ void copy_shared_fields(const Parameters<A>& from, Parameters<B>& to, Take&& tak
       from.for_each_part([&](std::string_view from_slot, std::string_view, const auto& src) {
         if (from_slot != slot) return;
         for_each_field(src, [&](const Spec& ss, const auto& sv) {
-          if constexpr (std::is_same_v<std::remove_cvref_t<decltype(sv)>, std::remove_cvref_t<decltype(dv)>>)
+          using From = std::remove_cvref_t<decltype(sv)>;
+          using To = std::remove_cvref_t<decltype(dv)>;
+          if constexpr (std::is_same_v<From, To>) {
             if (ss.key == ds.key && take(slot, ds, sv, std::as_const(dv))) dv = sv;
+          } else if constexpr (std::is_floating_point_v<From> && std::is_floating_point_v<To>) {
+            // the same setting in a model of another scalar type (double -> float)
+            if (ss.key == ds.key && take(slot, ds, To(sv), std::as_const(dv))) dv = To(sv);
+          }
         });
       });
     });
@@ -150,11 +156,12 @@ template <class A, class B>
 void copy_shared(const Parameters<A>& from, Parameters<B>& to) {
   static_assert(Parameters<A>::D == Parameters<B>::D, "copy_shared: the models' dimensions differ");
   copy_shared_fields(from, to, [](std::string_view, const Spec&, const auto&, const auto&) { return true; });
-  to.gravity = from.gravity;
-  to.domain_lo = from.domain_lo;
-  to.domain_hi = from.domain_hi;
-  to.fluid_lo = from.fluid_lo;
-  to.fluid_hi = from.fluid_hi;
+  using S = typename Parameters<B>::S;
+  to.gravity = from.gravity.template cast<S>();
+  to.domain_lo = from.domain_lo.template cast<S>();
+  to.domain_hi = from.domain_hi.template cast<S>();
+  to.fluid_lo = from.fluid_lo.template cast<S>();
+  to.fluid_hi = from.fluid_hi.template cast<S>();
 }
 
 }  // namespace mps

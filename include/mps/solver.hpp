@@ -151,8 +151,13 @@ class Solver {
   [[nodiscard]] std::size_t initial_fluid_count() const noexcept { return initial_fluid_; }
   /// Wall-clock seconds spent in step().
   [[nodiscard]] double wall_seconds() const noexcept { return wall_seconds_; }
+  /// Every particle (fluid, wall, dummy) times the steps, over the wall-clock seconds in step().
   [[nodiscard]] double particle_steps_per_second() const noexcept {
     return wall_seconds_ > 0 ? double(state_.particles.size()) * double(state_.step) / wall_seconds_ : 0.0;
+  }
+  /// The same for the fluid particles only: the work a user wants done.
+  [[nodiscard]] double fluid_particle_steps_per_second() const noexcept {
+    return wall_seconds_ > 0 ? double(initial_fluid_) * double(state_.step) / wall_seconds_ : 0.0;
   }
 
  private:

@@ -35,6 +35,8 @@ cases = [
     (["--dx", "0.00001"], ["--dx = 1e-05 would need about", "GiB of memory available"]),
     (["--checkpoint-every", "-1"], ["--checkpoint-every"]),
     (["--restart", os.path.join(work, "no_such_checkpoint.mpsc")], ["--restart", "no_such_checkpoint"]),
+    (["--precision", "half"], ["--precision", "double", "float"]),
+    (["--precision", "float", "--scheme", "implicit-mps"], ["--precision float", "wc-mps only", "implicit-mps"]),
 ]
 if os.path.basename(exe) == "dam_break":
     cases += [

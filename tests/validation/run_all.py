@@ -29,7 +29,7 @@ ap = argparse.ArgumentParser()
 ap.add_argument("--bin", required=True)
 ap.add_argument("--out", required=True)
 ap.add_argument("--quick", action="store_true")
-ap.add_argument("--only", default="martin_moyce,janosi,larocque,zhou,implicit")
+ap.add_argument("--only", default="martin_moyce,janosi,larocque,zhou,implicit,float")
 ap.add_argument("--threads", type=int, default=0)
 ap.add_argument("--reuse", action="store_true", help="reuse completed runs already in --out (recompute metrics, plots)")
 args = ap.parse_args()
@@ -293,6 +293,39 @@ if "zhou" in only:
         ax.grid(alpha=0.3)
         save(fig, "zhou_P1_%s.png" % label)
 
+def zhou_rows(side, label, out, r):
+    """The Zhou gauges before the reflected wave and the P1 noise, mean and first peak of one run."""
+    h1, h2 = mpsval.data("zhou_1999_gauge_H1.csv"), mpsval.data("zhou_1999_gauge_H2.csv")
+    p = mpsval.read_csv(os.path.join(out, "probes.csv"))
+    for gname, gd in (("H1", h1), ("H2", h2)):
+        t = gd["t_s_raw"] - 3.42
+        m = (t >= 0) & (t <= min(1.3, p["t_s"][-1]))
+        row(side, "%s Zhou %s RMS error, t <= 1.3 s [m]" % (label, gname),
+            mpsval.rms_error(p["t_s"], p[gname + "_m"], t[m], gd["h_m"][m]), r)
+    ts = p["t_s"] * math.sqrt(G / 0.6)
+    dt_probe = float(np.median(np.diff(p["t_s"])))
+    for col, sensor in (("P1_Pa", "wall-particle mean"), ("P1_face_Pa", "face 0.115-0.205 m"),
+                       ("P1_point_0.12m_Pa", "point at 0.12 m"), ("P1_band_Pa", "band 0.07-0.16 m")):
+        if col not in p:
+            continue
+        ps = p[col] / (RHO * G * 0.6)
+        k20, k5 = max(1, int(round(0.02 / dt_probe))), max(1, int(round(0.005 / dt_probe)))
+        smooth = np.convolve(ps, np.ones(k20) / k20, mode="same")
+        ma5 = np.convolve(ps, np.ones(k5) / k5, mode="same")
+        sel = (ts >= 3.2) & (ts <= 5)
+        first = (ts >= 2.3) & (ts <= 3.5)
+        if sel.any():
+            row(side, "%s Zhou P1 noise / rho g H, %s" % (label, sensor),
+                float(np.sqrt(np.mean((ps[sel] - smooth[sel]) ** 2))), r,
+                "RMS of raw minus its 20 ms moving average, t* in [3.2, 5]")
+            row(side, "%s Zhou P1 mean / rho g H, %s" % (label, sensor), float(ps[sel].mean()), r,
+                "t* in [3.2, 5] (Buchner 2002: 0.545)")
+        if first.any():
+            kmax = int(np.argmax(np.where(first, ma5, -np.inf)))
+            row(side, "%s Zhou P1 first peak / rho g H, %s" % (label, sensor), float(ma5[kmax]), r,
+                "max of the 5 ms moving average, t* in [2.3, 3.5], at t* = %.2f (measured 0.69)" % ts[kmax])
+
+
 # ---- 5. The three pressure schemes side by side ---------------------------------
 # The same cases with the paper's WC-MPS, the diffusive WC-MPS (--scheme
 # delta-wc-mps: continuity equation + density diffusion, wall pressure
@@ -338,39 +371,11 @@ if "implicit" in only:
         row(side, "%s steps (Martin & Moyce)" % scheme, r["steps"], r)
         walls[("mm", scheme)] = r["wall_time_s"] / r["simulated_time_s"]
     zl0, zend = (0.03, 1.4) if args.quick else (0.01, 1.5)  # P1 windows end at t* = 5 (1.24 s), gauges at 1.3 s
-    h1, h2 = mpsval.data("zhou_1999_gauge_H1.csv"), mpsval.data("zhou_1999_gauge_H2.csv")
     for scheme in schemes:
         extra = ["--scheme", scheme] + (["--courant", "0.1"] if scheme == "implicit-mps" else [])
         name = ("zhou_l0_%.3f_c0_default" % zl0) if scheme == "wc-mps" else "zhou_%s_l0_%.3f" % (scheme, zl0)
         out, r = run("zhou", name, "--dx", zl0, "--end-time", zend, *extra)
-        p = mpsval.read_csv(os.path.join(out, "probes.csv"))
-        for gname, gd in (("H1", h1), ("H2", h2)):
-            t = gd["t_s_raw"] - 3.42
-            m = (t >= 0) & (t <= min(1.3, p["t_s"][-1]))
-            row(side, "%s Zhou %s RMS error, t <= 1.3 s [m]" % (scheme, gname),
-                mpsval.rms_error(p["t_s"], p[gname + "_m"], t[m], gd["h_m"][m]), r)
-        ts = p["t_s"] * math.sqrt(G / 0.6)
-        dt_probe = float(np.median(np.diff(p["t_s"])))
-        for col, label in (("P1_Pa", "wall-particle mean"), ("P1_face_Pa", "face 0.115-0.205 m"),
-                           ("P1_point_0.12m_Pa", "point at 0.12 m"), ("P1_band_Pa", "band 0.07-0.16 m")):
-            if col not in p:
-                continue
-            ps = p[col] / (RHO * G * 0.6)
-            k20, k5 = max(1, int(round(0.02 / dt_probe))), max(1, int(round(0.005 / dt_probe)))
-            smooth = np.convolve(ps, np.ones(k20) / k20, mode="same")
-            ma5 = np.convolve(ps, np.ones(k5) / k5, mode="same")
-            sel = (ts >= 3.2) & (ts <= 5)
-            first = (ts >= 2.3) & (ts <= 3.5)
-            if sel.any():
-                row(side, "%s Zhou P1 noise / rho g H, %s" % (scheme, label),
-                    float(np.sqrt(np.mean((ps[sel] - smooth[sel]) ** 2))), r,
-                    "RMS of raw minus its 20 ms moving average, t* in [3.2, 5]")
-                row(side, "%s Zhou P1 mean / rho g H, %s" % (scheme, label), float(ps[sel].mean()), r,
-                    "t* in [3.2, 5] (Buchner 2002: 0.545)")
-            if first.any():
-                kmax = int(np.argmax(np.where(first, ma5, -np.inf)))
-                row(side, "%s Zhou P1 first peak / rho g H, %s" % (scheme, label), float(ma5[kmax]), r,
-                    "max of the 5 ms moving average, t* in [2.3, 3.5], at t* = %.2f (measured 0.69)" % ts[kmax])
+        zhou_rows(side, scheme, out, r)
         row(side, "%s steps (Zhou)" % scheme, r["steps"], r)
         if "pressure_solver" in r:
             row(side, "%s CG iterations per step, mean / max (Zhou)" % scheme,
@@ -382,6 +387,55 @@ if "implicit" in only:
             row(side, "wall time per simulated second, %s / wc-mps, %s" % (
                 scheme, "Martin & Moyce" if case == "mm" else "Zhou"),
                 walls[(case, scheme)] / walls[(case, "wc-mps")], r, "same l0, same machine (shared)")
+
+# ---- 6. Single precision beside double ------------------------------------------
+# WC-MPS as model<2, float> (--precision float) on the cases of section 5:
+# the hydrostatic bed pressure, the Martin & Moyce front at a/40 and the Zhou
+# gauges and P1 at l0 = 0.01 m, each with its difference from double (the
+# rows of section 5) and the wall time per simulated second against double.
+if "float" in only:
+    side, base = "Single precision (float) beside double", "The three pressure schemes side by side"
+    H, g_h = 0.5, RHO * G * 0.5
+    doubles = metrics.get(base, {})
+
+    def with_double(metric_float, metric_double, value, r, formula=""):
+        row(side, metric_float, value, r, formula)
+        if metric_double in doubles:
+            row(side, metric_float + " - double", value - doubles[metric_double], r)
+
+    walls = {}
+    for hl0 in ((0.02,) if args.quick else (0.02, 0.01)):
+        out, r = run("hydrostatic", "hydro_float_l0_%.3f" % hl0, "--dx", hl0, "--end-time", 0.3 if args.quick else 1.0,
+                     "--precision", "float")
+        p = mpsval.read_csv(os.path.join(out, "probes.csv"))
+        sel = p["t_s"] >= (0.1 if args.quick else 0.5)
+        with_double("float hydrostatic bed-pressure mean / rho g H - 1, l0 = %g m" % hl0,
+                    "wc-mps hydrostatic bed-pressure mean / rho g H - 1, l0 = %g m" % hl0,
+                    p["p_bed_Pa"][sel].mean() / g_h - 1, r, "t in [0.5, 1] s")
+        with_double("float hydrostatic bed-pressure std / rho g H, l0 = %g m" % hl0,
+                    "wc-mps hydrostatic bed-pressure std / rho g H, l0 = %g m" % hl0,
+                    p["p_bed_Pa"][sel].std() / g_h, r, "t in [0.5, 1] s")
+    a = 0.05715
+    mm_l0 = a / 10 if args.quick else a / 40
+    out, r = run("martin_moyce", "mm_float_l0_%.5f" % mm_l0, "--n2", 2, "--dx", mm_l0, "--end-time",
+                 0.1 if args.quick else 0.3, "--precision", "float")
+    ez, eh = mpsval.martin_moyce_errors(mpsval.read_csv(os.path.join(out, "probes.csv")), 2)
+    tag = round(a / mm_l0)
+    with_double("float Martin & Moyce Z error, l0 = a/%d" % tag, "wc-mps Martin & Moyce Z error, l0 = a/%d" % tag, ez, r)
+    with_double("float Martin & Moyce H error, l0 = a/%d" % tag, "wc-mps Martin & Moyce H error, l0 = a/%d" % tag, eh, r)
+    zl0, zend = (0.03, 1.4) if args.quick else (0.01, 1.5)
+    out, r = run("zhou", "zhou_float_l0_%.3f" % zl0, "--dx", zl0, "--end-time", zend, "--precision", "float")
+    before = set(metrics.get(side, {}))
+    zhou_rows(side, "float", out, r)
+    for metric in [m for m in metrics[side] if m not in before]:
+        twin = "wc-mps" + metric[len("float"):]
+        if twin in doubles:
+            row(side, metric + " - double", metrics[side][metric] - doubles[twin], r)
+    zname = "zhou_l0_%.3f_c0_default" % zl0
+    if zname in run_seconds:
+        dz = json.load(open(os.path.join(args.out, "runs", zname, "run.json")))
+        row(side, "wall time per simulated second, float / double, Zhou", (r["wall_time_s"] / r["simulated_time_s"]) /
+            (dz["wall_time_s"] / dz["simulated_time_s"]), r, "same l0, same machine (shared)")
 
 # ---- report ------------------------------------------------------------------
 total = time.time() - t_start

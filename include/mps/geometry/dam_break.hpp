@@ -37,6 +37,14 @@ struct DamBreak {
 
   [[nodiscard]] bool has_gate() const noexcept { return gate_speed > 0; }
 
+  /// The same description in another scalar type (for a single-precision model).
+  template <std::floating_point T>
+  [[nodiscard]] DamBreak<T> as() const {
+    return {.tank_length = T(tank_length), .tank_height = T(tank_height), .column_length = T(column_length),
+            .column_height = T(column_height), .downstream_depth = T(downstream_depth), .gate_speed = T(gate_speed),
+            .gate_layers = gate_layers, .hydrostatic_start = hydrostatic_start};
+  }
+
   /// Refuses geometry that cannot be built; message names the quantity.
   void validate(S l0) const {
     auto fail = [](const std::string& what) { throw InvalidArgument("dam break: " + what); };

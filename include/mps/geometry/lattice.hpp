@@ -4,7 +4,9 @@
 // cell of edge l0 around it, so a block [lo, hi] holds centres at
 // lo + (k + 1/2) l0 and its particles tile the block exactly.
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -15,12 +17,14 @@ namespace mps::geometry {
 
 namespace detail {
 /// Number of lattice cells of edge l0 that fit in a length; a length that is
-/// not a whole number of cells (within 1e-6 l0) is refused rather than rounded.
+/// not a whole number of cells (within 1e-6 l0, or the rounding of the scalar
+/// type if that is coarser: float) is refused rather than rounded.
 template <std::floating_point S>
 long cells_in(S length, S l0, const char* what) {
   const S c = length / l0;
   const S r = std::round(c);
-  if (!(length > 0) || std::abs(c - r) > S(1e-6)) {
+  const S tolerance = std::max(S(1e-6), S(8) * std::numeric_limits<S>::epsilon() * std::max(S(1), r));
+  if (!(length > 0) || std::abs(c - r) > tolerance) {
     std::ostringstream m;
     m << "geometry: " << what << " = " << length << " m is not a positive whole number of particle spacings (l0 = "
       << l0 << " m, ratio " << c << ")";

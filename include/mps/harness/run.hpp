@@ -46,6 +46,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -259,6 +260,7 @@ class Run {
         .set("mps_version", version_string)
         .set("case_parameters", case_record_)
         .set("components", comps)
+        .set("scalar", std::is_same_v<typename Sim::S, float> ? "float" : std::is_same_v<typename Sim::S, double> ? "double" : "long double")
         .set("parameters", parameters_record(sim_.parameters()))
         .set("n0", double(sim_.reference().n0))
         .set("lambda_m2", double(sim_.reference().lambda))
@@ -355,6 +357,7 @@ class Run {
         .set("last_dt_s", double(sim_.dt()))
         .set("wall_time_s", sim_.wall_seconds())
         .set("particle_steps_per_s", sim_.particle_steps_per_second())
+        .set("fluid_particle_steps_per_s", sim_.fluid_particle_steps_per_second())
         .set("neighbour_list_builds", sim_.state().neighbors.builds())
         .set("fluid_particles_conserved", fluid_now == sim_.initial_fluid_count())
         .set("probe_rows", probes_ ? probes_->rows() : std::size_t{0})
@@ -365,9 +368,9 @@ class Run {
       if (rc == exit_code::done) throw;
       std::cerr << "error: run.json not updated: " << e.what() << '\n';
     }
-    std::fprintf(stderr, "%s: %s after %ld steps, %.1f s wall, %.2f M particle-steps/s; output in %s\n", name_.c_str(),
-                 status.c_str(), sim_.steps(), sim_.wall_seconds(), sim_.particle_steps_per_second() * 1e-6,
-                 o_.out.string().c_str());
+    std::fprintf(stderr, "%s: %s after %ld steps, %.1f s wall, %.2f M particle-steps/s (%.2f M fluid); output in %s\n",
+                 name_.c_str(), status.c_str(), sim_.steps(), sim_.wall_seconds(), sim_.particle_steps_per_second() * 1e-6,
+                 sim_.fluid_particle_steps_per_second() * 1e-6, o_.out.string().c_str());
     return rc;
   }
 

@@ -4,9 +4,22 @@
 // some particle has moved more than half the skin since it was built. Every
 // `reorder_every` builds the particles are first sorted by cell, so that
 // neighbours lie close in memory (one permutation applied to every field).
+//
+// Within each particle's list the neighbours closer than re at the build come
+// first, those in the skin after (each group in the search's order). The
+// operators skip the neighbours beyond re as they go; with the skin entries
+// mixed in, that test was a branch mispredicted about once in five pairs in a
+// moving flow (measured: a dam break ran 1.3x faster with a skin of 0.2 l0
+// instead of 0.4 l0 before this ordering); sorted, it fails only for the few
+// pairs that crossed re since the build.
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <concepts>
 #include <string_view>
 
@@ -35,7 +48,7 @@ class Verlet {
   };
 
   Verlet(const parameters& p, const Vec<D, S>& lo, const Vec<D, S>& hi, S re, S l0)
-      : prm_(p), l0_(l0), radius_(re + p.skin_over_l0 * l0), search_(lo, hi, radius_) {
+      : prm_(p), l0_(l0), re_(re), radius_(re + p.skin_over_l0 * l0), search_(lo, hi, radius_) {
     validate_fields(p, name);
   }
 
@@ -66,6 +79,7 @@ class Verlet {
       ++reorders_;
     }
     search_.neighbor_list(x, radius_, list_);
+    inner_first(x);
     x_at_build_ = x;
     ++builds_;
   }
@@ -77,14 +91,52 @@ class Verlet {
     reorders_ = reorders;
     search_.build(x_at_build_);
     search_.neighbor_list(x_at_build_, radius_, list_);
+    inner_first(x_at_build_);
   }
 
  private:
+  // Stable partition of each particle's list: closer than re first.
+  void inner_first(const VecField<D, S>& x) {
+    const S re2 = re_ * re_;
+    const auto n = static_cast<std::ptrdiff_t>(list_.size());
+    int threads = 1;
+#ifdef _OPENMP
+    threads = omp_get_max_threads();
+#endif
+    if (static_cast<int>(scratch_.size()) < threads) scratch_.resize(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+    {
+      int t = 0;
+#ifdef _OPENMP
+      t = omp_get_thread_num();
+#endif
+      auto& skin = scratch_[static_cast<std::size_t>(t)];
+#pragma omp for schedule(static)
+      for (std::ptrdiff_t i = 0; i < n; ++i) {
+        Index* idx = list_.index.data() + list_.offset[static_cast<std::size_t>(i)];
+        const std::size_t m = list_.offset[static_cast<std::size_t>(i) + 1] - list_.offset[static_cast<std::size_t>(i)];
+        if (skin.size() < m) skin.resize(2 * m);
+        const Vec<D, S> xi = x.col(i);
+        std::size_t a = 0, b = 0;
+        for (std::size_t q = 0; q < m; ++q) {  // branch-free: both writes, one cursor advances
+          const Index j = idx[q];
+          const bool inside = (x.col(j) - xi).squaredNorm() < re2;
+          idx[a] = j;
+          skin[b] = j;
+          a += inside;
+          b += !inside;
+        }
+        std::copy(skin.begin(), skin.begin() + static_cast<std::ptrdiff_t>(b), idx + a);
+      }
+    }
+  }
+
   parameters prm_;
-  S l0_, radius_;
+  S l0_, re_, radius_;
   Search search_;
   NeighborList list_;
   VecField<D, S> x_at_build_;
+  std::vector<std::vector<Index>> scratch_;  // per thread: the skin entries of one particle
   long builds_ = 0, reorders_ = 0;
 };
 
