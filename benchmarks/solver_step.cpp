@@ -1,7 +1,9 @@
-// Whole WC-MPS step (the default model) on a 2D dam break (Zhou-like tank: 3.22 m, column
-// 1.2 m x 0.6 m) of about 1e4, 1e5 and 1e6 particles, at re/l0 = 2.1 and 3.1.
+// Whole WC-MPS step (the default model, in double: Step; in float: StepFloat) on a
+// 2D dam break (Zhou-like tank: 3.22 m, column 1.2 m x 0.6 m) of about 1e4, 1e5
+// and 1e6 particles, at re/l0 = 2.1 and 3.1.
 // Each benchmark iteration is one time step, after 20 warm-up steps.
-// Counters: particle-steps/s (items/s), seconds per step of every pass,
+// Counters: particle-steps/s (items/s) and fluid particle-steps/s, seconds per step of every pass,
+// neighbour-list entries per particle,
 // resident bytes per particle (RSS growth while the solver was built, over N),
 // and heap allocations per step inside the time loop (global operator new is
 // counted in this binary).
@@ -67,6 +69,7 @@ static void Step(benchmark::State& st) {
   const auto fluid = double(sim.particles().count(mps::Kind::Fluid));
   st.counters["fluid_particles"] = fluid;
   st.counters["fluid_steps/s"] = benchmark::Counter(fluid * steps, benchmark::Counter::kIsRate);
+  st.counters["entries/particle"] = double(sim.state().neighbors.list().pairs()) / n;  // list length, skin included
   st.counters["bytes/particle"] = double(rss1 - rss0) / n;
   st.counters["allocs/step"] = double(allocs) / steps;
   st.counters["neighbors_s"] = (after.neighbors - before.neighbors) / steps;
