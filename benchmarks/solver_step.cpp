@@ -80,19 +80,15 @@ static void Step(benchmark::State& st) {
   st.counters["checks_s"] = (after.checks - before.checks) / steps;
 }
 
-BENCHMARK(Step<double>)
-    ->Name("Step")
-    ->ArgsProduct({{10000, 100000, 1000000}, {21, 31}})
-    ->ArgNames({"N", "re_x10"})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(2.0);
-BENCHMARK(Step<float>)
-    ->Name("StepFloat")
-    ->ArgsProduct({{10000, 100000, 1000000}, {21, 31}})
-    ->ArgNames({"N", "re_x10"})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(2.0);
+// The sizes and radii of the sweep, for each scalar type.
+static void sweep(benchmark::internal::Benchmark* b) {
+  b->ArgsProduct({{10000, 100000, 1000000}, {21, 31}})
+      ->ArgNames({"N", "re_x10"})
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime()
+      ->MinTime(2.0);
+}
+BENCHMARK(Step<double>)->Name("Step")->Apply(sweep);
+BENCHMARK(Step<float>)->Name("StepFloat")->Apply(sweep);
 
 BENCHMARK_MAIN();
