@@ -1,4 +1,4 @@
-foreach(example hydrostatic martin_moyce dam_break janosi_wet_bed larocque zhou)
+foreach(example hydrostatic martin_moyce dam_break janosi_wet_bed larocque zhou kleefsman)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE mps::mps CLI11::CLI11)
   target_include_directories(${example} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -9,7 +9,8 @@ add_executable(mps_tests
   test_operators.cpp
   test_solver.cpp
   test_pressure.cpp
-  test_delta.cpp)
+  test_delta.cpp
+  test_3d.cpp)
 target_link_libraries(mps_tests PRIVATE mps::mps Catch2::Catch2)
 mps_project_target(mps_tests)
 catch_discover_tests(mps_tests PROPERTIES LABELS unit)
@@ -102,7 +103,7 @@ if(MPS_PVBATCH AND MPS_XVFB_RUN AND _pv_python EQUAL 0)
   set_tests_properties(hydrostatic_vtu_paraview_render PROPERTIES FIXTURES_REQUIRED hydrostatic_vtu LABELS io RUN_SERIAL TRUE)
 endif()
 
-foreach(example hydrostatic martin_moyce dam_break zhou)
+foreach(example hydrostatic martin_moyce dam_break zhou kleefsman)
   add_test(NAME ${example}_bad_input
     COMMAND ${Python3_EXECUTABLE} ${_val}/check_bad_input.py $<TARGET_FILE:${example}> ${_out}/${example}_bad_input)
   set_tests_properties(${example}_bad_input PROPERTIES LABELS cli)
@@ -159,6 +160,13 @@ mps_run_and_check(dam_break_quick case dam_break_quick
   RUN dam_break --dx 0.02 --end-time 0.1 --tank-length 1 --tank-height 0.5 --column-length 0.3
       --column-height 0.3 --gauge 0.5 --gauge 0.2 --pressure-sensor 0.05
   CHECK ${_val}/check_case.py columns ${_out}/dam_break_quick t_s front_m gauge1_m gauge2_m pressure1_Pa)
+# 3D: the SPHERIC Test 2 case (Kleefsman et al. 2005) at l0 = 0.05 m to the
+# impact on the box, and the general dam_break in 3D with an obstacle.
+mps_case_test(kleefsman kleefsman kleefsman --dx 0.05 --end-time 0.5)
+mps_run_and_check(dam_break_3d_quick case dam_break_3d_quick
+  RUN dam_break --dx 0.025 --end-time 0.2 --tank-length 1 --tank-width 0.3 --tank-height 0.5 --column-length 0.3
+      --column-height 0.3 --obstacle 0.6,0.7,0.1,0.2,0,0.1 --gauge 0.5 --pressure-sensor 0.05
+  CHECK ${_val}/check_case.py front ${_out}/dam_break_3d_quick)
 
 # Validation (label `validation`, not in the default run): a/20 against the
 # tables; the bound 0.12 is the project's acceptance limit for Z at a/20.

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "mps/mps.hpp"
 
@@ -322,6 +323,18 @@ TEST_CASE("checkpoints restore bit-identically and refuse other parameters, nami
   CHECK(b.steps() == a.steps());
   CHECK((b.particles().x.array() == a.particles().x.array()).all());
   CHECK((b.particles().p.array() == a.particles().p.array()).all());
+
+  // A run restored from a checkpoint of step 0 does not report t = 0 again
+  // (the original run did): its observers start at the next interval.
+  auto z = make(d, l0, params_for(d, l0));
+  z.save_checkpoint(dir / "zero.mpsc");
+  auto y = make(d, l0, params_for(d, l0));
+  y.restore(dir / "zero.mpsc");
+  std::vector<double> reported;
+  y.every(0.01, [&](const auto& s) { reported.push_back(double(s.time())); });
+  y.run_until(0.02);
+  REQUIRE(reported.size() == 2);
+  CHECK(reported[0] >= 0.01);
 
   auto other = params_for(d, l0);
   other.free_surface.beta = 0.95;

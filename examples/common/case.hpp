@@ -1,8 +1,8 @@
 #pragma once
 // What every example shares: the three models (the paper's WC-MPS, the
 // diffusive WC-MPS and the semi-implicit MPS, chosen with --scheme; WC-MPS
-// also in single precision, --precision float), their parameters and the run
-// options made into flags, and the preparation of a dam-break case.
+// also in single precision, --precision float) in 2D or 3D, their parameters
+// and the run options made into flags, and the preparation of a dam-break case.
 
 #include <string>
 
@@ -11,15 +11,16 @@
 
 namespace app {
 
-using WcModel = mps::model<2>;
-using DeltaModel = mps::delta_wc_mps_model<2>;
-using ImplicitModel = mps::semi_implicit_model<2>;
-using WcFloatModel = mps::model<2, float>;
+/// The flags of a run in D dimensions: the scheme, the run options, and the
+/// parameters of the three models (each scheme's own ones added to the shared
+/// ones; a shared flag not given takes the chosen model's default).
+template <int D>
+struct BasicSetup {
+  using WcModel = mps::model<D>;
+  using DeltaModel = mps::delta_wc_mps_model<D>;
+  using ImplicitModel = mps::semi_implicit_model<D>;
+  using WcFloatModel = mps::model<D, float>;
 
-/// The flags of a run: the scheme, the run options, and the parameters of
-/// the three models (each scheme's own ones added to the shared ones; a
-/// shared flag not given takes the chosen model's default).
-struct Setup {
   std::string scheme = "wc-mps";
   std::string precision = "double";
   mps::Parameters<WcModel> wc;
@@ -28,7 +29,18 @@ struct Setup {
   mps::Parameters<ImplicitModel> implicit;
   mps::harness::RunOptions o;
 
-  explicit Setup(double spacing, mps::harness::RunOptions run) : o(std::move(run)) { wc.spacing = spacing; }
+  explicit BasicSetup(double spacing, mps::harness::RunOptions run) : o(std::move(run)) {
+    wc.spacing = spacing;
+    if constexpr (D == 3) wc.integrator.collision_over_l0 = collision_3d;
+  }
+
+  /// The collision distance / l0 of the 3D examples. On a cubic lattice the
+  /// widest opening of a wall layer is the centre of a lattice square, l0/sqrt(2)
+  /// = 0.71 l0 from its four particles (in 2D the gap is l0/2): at the models'
+  /// 0.6 l0 a fast fluid particle passes into the wall there (measured: the
+  /// SPHERIC Test 2 case at l0 = 0.035 m stopped at t = 0.59 s with a particle
+  /// in the side wall); 0.75 l0 closes the opening.
+  static constexpr double collision_3d = 0.75;
 
   void add_flags(CLI::App& cli) {
     mps::harness::add_run_flags(cli, o);
@@ -54,6 +66,23 @@ struct Setup {
     });
   }
 
+  /// The same settings for the models in E dimensions (the general
+  /// dam_break's 3D tank, whose flags are parsed into the 2D setup): every
+  /// described parameter of each model, the scheme, the precision and the run
+  /// options. Gravity keeps E dimensions' default (the last axis vertical).
+  template <int E>
+  [[nodiscard]] BasicSetup<E> in_dimensions() const {
+    BasicSetup<E> s(double(wc.spacing), o);
+    s.scheme = scheme;
+    s.precision = precision;
+    const auto all = [](std::string_view, const mps::Spec&, const auto&, const auto&) { return true; };
+    mps::copy_shared_fields(wc, s.wc, all);
+    mps::copy_shared_fields(wc_float, s.wc_float, all);
+    mps::copy_shared_fields(delta, s.delta, all);
+    mps::copy_shared_fields(implicit, s.implicit, all);
+    return s;
+  }
+
   /// Calls f(parameters) with the chosen scheme's parameters (the shared
   /// settings copied onto the semi-implicit model's); returns its result.
   template <class F>
@@ -76,13 +105,17 @@ struct Setup {
   }
 };
 
-/// Validates a dam-break description, checks the memory it needs, and builds
+using Setup = BasicSetup<2>;
+using Setup3 = BasicSetup<3>;
+
+/// Validates a dam-break description (2D DamBreak or 3D BoxTank), checks the memory it needs, and builds
 /// its particles with the case's parameters filled in.
-template <class Params>
-auto prepare(Params& prm, const mps::geometry::DamBreak<double>& dam) {
+template <class Params, class Geometry>
+  requires requires(const Geometry& g, Params& p) { g.template as<typename Params::S>().prepare(p); }
+auto prepare(Params& prm, const Geometry& dam) {
   dam.validate(prm.spacing);
   mps::harness::check_memory(dam.estimated_particles(prm.spacing, dam.layers_for(prm)), "--dx", prm.spacing);
-  return dam.as<typename Params::S>().prepare(prm);
+  return dam.template as<typename Params::S>().prepare(prm);
 }
 
 /// The solver and run harness types for a parameters type.

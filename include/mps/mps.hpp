@@ -46,9 +46,11 @@
 #include "mps/integrators/concept.hpp"
 #include "mps/integrators/fractional_step.hpp"
 
+#include "mps/geometry/box_tank.hpp"
 #include "mps/geometry/dam_break.hpp"
 #include "mps/geometry/domain.hpp"
 #include "mps/geometry/lattice.hpp"
+#include "mps/geometry/prepare.hpp"
 
 #include "mps/model.hpp"
 #include "mps/parameters.hpp"

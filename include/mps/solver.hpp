@@ -103,9 +103,10 @@ class Solver {
   void every(S interval, Observer f) {
     if (!(interval >= 0) || !std::isfinite(interval))
       throw InvalidArgument("Solver::every: interval must be finite and >= 0 s");
-    // An observer added after a restart does not fire again for the time the
-    // original run already reported.
-    observers_.push_back({interval, state_.time > 0 && interval > 0 ? due(interval) : 0, std::move(f)});
+    // An observer added after a restart (also from a checkpoint of step 0) does
+    // not fire again for the time the original run already reported.
+    const bool reported = restored_ || state_.time > 0;
+    observers_.push_back({interval, reported && interval > 0 ? due(interval) : 0, std::move(f)});
   }
 
   /// Writes the full state to a checkpoint file (atomically).
@@ -118,6 +119,7 @@ class Solver {
   /// observers.
   void restore(const std::filesystem::path& path) {
     io::read_checkpoint(path, state_, components());
+    restored_ = true;
     for (auto& o : observers_) o.calls = o.interval > 0 ? due(o.interval) : 0;
   }
 
@@ -222,6 +224,7 @@ class Solver {
   std::size_t initial_fluid_ = 0;
   double wall_seconds_ = 0;
   S end_time_ = 0;
+  bool restored_ = false;  ///< resumed from a checkpoint: observers skip the times it reported
 };
 
 }  // namespace mps

@@ -45,6 +45,12 @@ if os.path.basename(exe) == "dam_break":
         (["--gauge", "5"], ["--gauge", "beyond the tank"]),
         (["--pressure-sensor", "2"], ["--pressure-sensor", "above the tank walls"]),
         (["--downstream-depth", "0.5", "--column-height", "0.4"], ["downstream depth"]),
+        (["--obstacle", "0.6,0.7,0,0.1,0,0.1"], ["--obstacle", "--tank-width"]),
+        (["--tank-width", "0.3", "--obstacle", "0.6,0.7,0,0.1"], ["--obstacle", "six numbers"]),
+        (["--tank-width", "0.3", "--obstacle", "0.6,0.5,0,0.1,0,0.1"], ["--obstacle", "upper bound"]),
+        (["--tank-width", "0.3", "--obstacle", "0.6,0.7,0,0.5,0,0.1"], ["obstacle 1", "not inside the tank"]),
+        (["--tank-width", "0.3", "--gate-speed", "1"], ["--gate-speed", "2D only"]),
+        (["--tank-width", "-1"], ["--tank-width", "(0, inf) m"]),
     ]
 failures = 0
 for k, (args, words) in enumerate(cases):

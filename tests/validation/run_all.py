@@ -4,8 +4,12 @@ and writes into one folder a PNG per compared quantity, metrics.json and
 report.md (a table per case: metric, value, resolution, particles, wall time).
 
 usage: run_all.py --bin build/release/examples --out out/validation [--quick]
-                  [--only martin_moyce,janosi,larocque,zhou] [--threads N]
---quick runs coarse, short versions (minutes) to check the pipeline."""
+                  [--only martin_moyce,janosi,larocque,zhou,implicit,float,kleefsman] [--threads N]
+                  [--kleefsman-dx 0.025,0.0125]
+--quick runs coarse, short versions (minutes) to check the pipeline.
+The 3D case (kleefsman, Kleefsman et al. 2005) is not in the default --only:
+at l0 = 0.025 m its 6 s take about 1.5 h on one thread; name it and its resolutions
+(0.025 and 0.0125 m: the 0.55 m depth is a whole number of spacings)."""
 import argparse
 import json
 import math
@@ -31,6 +35,8 @@ ap.add_argument("--out", required=True)
 ap.add_argument("--quick", action="store_true")
 ap.add_argument("--only", default="martin_moyce,janosi,larocque,zhou,implicit,float")
 ap.add_argument("--threads", type=int, default=0)
+ap.add_argument("--kleefsman-dx", default="0.025,0.0125", help="resolutions [m] of the 3D case, comma-separated")
+ap.add_argument("--kleefsman-end", type=float, default=6.0, help="end time [s] of the 3D case")
 ap.add_argument("--reuse", action="store_true", help="reuse completed runs already in --out (recompute metrics, plots)")
 args = ap.parse_args()
 os.makedirs(args.out, exist_ok=True)
@@ -436,6 +442,77 @@ if "float" in only:
         dz = json.load(open(os.path.join(args.out, "runs", zname, "run.json")))
         row(side, "wall time per simulated second, float / double, Zhou", (r["wall_time_s"] / r["simulated_time_s"]) /
             (dz["wall_time_s"] / dz["simulated_time_s"]), r, "same l0, same machine (shared)")
+
+# ---- 7. 3D: the SPHERIC Test 2 dam break against a box (Kleefsman et al. 2005) ----
+# Water heights H1-H4 (RMS error over the simulated part of t in [0, 6] s) and
+# the box pressures: P1's onset (first reading > 1 kPa; measured 0.396 s),
+# first peak (largest reading in t in [0.3, 0.6] s; measured 11.2 kPa at
+# 0.415 s), P1-P4 means over t in [0.6, 1.0] s, P5-P8 onset and means over
+# t in [2, 3] s. The solver's probes read every 1 ms (the data's interval).
+if "kleefsman" in only:
+    side = "3D dam break against a box (Kleefsman et al. 2005, SPHERIC Test 2)"
+    ref_h, ref_p = mpsval.data("kleefsman_2005_heights.csv"), mpsval.data("kleefsman_2005_pressures.csv")
+
+    def onset(t, p, level=1000.0, after=0.0):
+        hit = (p > level) & (t >= after)
+        return float(t[np.argmax(hit)]) if hit.any() else float("nan")
+
+    def window(t, p, a, b):
+        sel = (t >= a) & (t <= b)
+        return float(p[sel].mean()) if sel.any() else float("nan")
+
+    for kl0 in ([0.05] if args.quick else [float(v) for v in args.kleefsman_dx.split(",")]):
+        end = 0.6 if args.quick else args.kleefsman_end
+        out, r = run("kleefsman", "kleefsman_l0_%.4f" % kl0, "--dx", kl0, "--end-time", end)
+        p = mpsval.read_csv(os.path.join(out, "probes.csv"))
+        t = p["t_s"]
+        tag = "l0 = %g m" % kl0
+        fig, axes = plt.subplots(2, 2, figsize=(10, 6), sharex=True)
+        for k, ax in zip(range(1, 5), axes.flat):
+            name = "H%d_m" % k
+            sel = (ref_h["t_s"] <= min(6.0, t[-1]))
+            row(side, "H%d RMS error [m], t in [0, %.3g] s, %s" % (k, min(6.0, t[-1]), tag),
+                mpsval.rms_error(t, p[name], ref_h["t_s"][sel], ref_h[name][sel]), r)
+            ax.plot(ref_h["t_s"], ref_h[name], "k.", ms=2, label="Kleefsman et al. (2005)")
+            ax.plot(t, p[name], "r-", lw=1, label="mps, " + tag)
+            ax.set_title(name[:-2])
+            ax.set_ylabel("water height [m]")
+        axes[1, 0].set_xlabel("t [s]")
+        axes[1, 1].set_xlabel("t [s]")
+        axes[0, 0].legend()
+        save(fig, "kleefsman_heights_l0_%g.png" % kl0)
+        row(side, "P1 onset (first > 1 kPa) [s], %s" % tag, onset(t, p["P1_Pa"]), r, "measured %.3f s" %
+            onset(ref_p["t_s"], ref_p["P1_Pa"]))
+        first = (t >= 0.3) & (t <= 0.6)
+        if first.any():
+            k = np.argmax(p["P1_Pa"][first])
+            row(side, "P1 first peak [Pa], %s" % tag, float(p["P1_Pa"][first][k]), r,
+                "at t = %.3f s; measured 11.2 kPa at 0.415 s; sampled every %.3g ms" % (
+                    t[first][k], 1e3 * float(np.median(np.diff(t)))))
+        for k in range(1, 5):
+            name = "P%d_Pa" % k
+            if t[-1] >= 1.0:
+                row(side, "P%d mean over t in [0.6, 1] s [Pa], %s" % (k, tag), window(t, p[name], 0.6, 1.0), r,
+                    "measured %.0f Pa" % window(ref_p["t_s"], ref_p[name], 0.6, 1.0))
+        for k in range(5, 9):
+            name = "P%d_Pa" % k
+            if t[-1] >= 3.0:
+                row(side, "P%d onset (first > 1 kPa after 1 s) [s], %s" % (k, tag), onset(t, p[name], after=1.0), r,
+                    "measured %.3f s" % onset(ref_p["t_s"], ref_p[name], after=1.0))
+                row(side, "P%d mean over t in [2, 3] s [Pa], %s" % (k, tag), window(t, p[name], 2.0, 3.0), r,
+                    "measured %.0f Pa" % window(ref_p["t_s"], ref_p[name], 2.0, 3.0))
+        fig, axes = plt.subplots(4, 2, figsize=(10, 9), sharex=True)
+        for k in range(1, 9):
+            ax = axes[(k - 1) % 4, (k - 1) // 4]
+            name = "P%d_Pa" % k
+            ax.plot(ref_p["t_s"], ref_p[name] / 1e3, "k-", lw=0.6, label="Kleefsman et al. (2005)")
+            ax.plot(t, p[name] / 1e3, "r-", lw=0.6, label="mps, " + tag)
+            ax.set_title(name[:-3])
+            ax.set_ylabel("p [kPa]")
+            ax.set_xlim(0, min(6.0, max(t[-1], 1.0)))
+        axes[0, 0].legend()
+        save(fig, "kleefsman_pressures_l0_%g.png" % kl0)
+        row(side, "particles (fluid), steps, %s" % tag, r["particles"]["fluid"], r, "%d steps" % r["steps"])
 
 # ---- report ------------------------------------------------------------------
 total = time.time() - t_start

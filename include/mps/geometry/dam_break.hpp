@@ -18,6 +18,7 @@
 #include "mps/core/error.hpp"
 #include "mps/core/particles.hpp"
 #include "mps/geometry/lattice.hpp"
+#include "mps/geometry/prepare.hpp"
 
 namespace mps::geometry {
 
@@ -81,24 +82,14 @@ struct DamBreak {
   /// effective radius of `p` (a mps::Parameters).
   template <class Params>
   [[nodiscard]] static boundary::Layers layers_for(const Params& p) {
-    return Params::model_type::boundary::layers(p.effective_radius(), p.spacing);
+    return geometry::layers_for(p);
   }
 
-  /// Fills in what the case decides in the solver parameters `p`: the expected
-  /// maximum speed (Ritter's front speed), the sound speed c0 = 10 x that
-  /// speed unless set (Mach <= 0.1; Shakibaeinia & Jin 2010), and the region
-  /// the fluid must stay in; then builds the particles at p.spacing.
+  /// Fills in what the case decides in the solver parameters `p` and builds
+  /// the particles at p.spacing (geometry::prepare_case).
   template <class Params>
   [[nodiscard]] Particles<2, S> prepare(Params& p) const {
-    validate(p.spacing);
-    p.expected_max_speed = expected_max_speed(p.gravity.norm());
-    if constexpr (requires { p.eos.sound_speed; })
-      if (std::isnan(p.eos.sound_speed)) p.eos.sound_speed = 10 * p.expected_max_speed;
-    std::tie(p.fluid_lo, p.fluid_hi) = fluid_region(p.spacing);
-    auto particles = build(p.spacing, layers_for(p));
-    if constexpr (requires { p.eos.density; })
-      if (hydrostatic_start) set_hydrostatic(particles, p.spacing, S(p.eos.density) * p.gravity.norm());
-    return particles;
+    return prepare_case(*this, p);
   }
 
   /// The free-surface height [m] of the water a fluid particle at x belongs
@@ -156,10 +147,12 @@ struct DamBreak {
   }
 
   /// The region fluid particles must stay in: up to the centres of the first
-  /// wall layer (half a spacing beyond the walls' inner faces). A fluid centre
-  /// beyond that is inside or behind a wall layer.
+  /// wall layer (half a spacing beyond the walls' inner faces, the tank's
+  /// length rounded to the lattice as built). A fluid centre beyond that is
+  /// inside or behind a wall layer.
   [[nodiscard]] std::pair<Vec<2, S>, Vec<2, S>> fluid_region(S l0) const {
-    return {Vec<2, S>(-l0 / 2, -l0 / 2), Vec<2, S>(tank_length + l0 / 2, std::numeric_limits<S>::infinity())};
+    const S length = std::round(tank_length / l0) * l0;
+    return {Vec<2, S>(-l0 / 2, -l0 / 2), Vec<2, S>(length + l0 / 2, std::numeric_limits<S>::infinity())};
   }
 };
 
