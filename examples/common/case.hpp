@@ -114,7 +114,7 @@ template <class Params, class Geometry>
   requires requires(const Geometry& g, Params& p) { g.template as<typename Params::S>().prepare(p); }
 auto prepare(Params& prm, const Geometry& dam) {
   dam.validate(prm.spacing);
-  mps::harness::check_memory(dam.estimated_particles(prm.spacing, dam.layers_for(prm)), "--dx", prm.spacing);
+  mps::harness::check_memory(dam.estimated_particles(prm.spacing, dam.layers_for(prm)), "--dx", prm.spacing, Params::D);
   return dam.template as<typename Params::S>().prepare(prm);
 }
 

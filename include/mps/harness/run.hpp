@@ -125,10 +125,11 @@ inline std::filesystem::path prepare_output(const std::filesystem::path& out) {
 
 /// Refuses a case whose particles would not fit in the memory available now;
 /// `what` and `value` name the setting that decides the count (e.g. "--dx").
-inline void check_memory(double particles, const std::string& what, double value) {
-  // Measured resident memory: about 0.5 kB per particle at re = 3.1 l0
-  // (fields, neighbour list with skin, workspace); 1 kB leaves room for output.
-  constexpr double bytes_per_particle = 1024;
+/// Measured resident memory at re = 3.1 l0 (fields, neighbour list with skin,
+/// workspace): about 0.5 kB per particle in 2D, 1.4-1.5 kB in 3D (the list
+/// holds ~180 entries); the defaults leave room for output.
+inline void check_memory(double particles, const std::string& what, double value, int dimensions = 2) {
+  const double bytes_per_particle = dimensions == 3 ? 2048 : 1024;
   double available = 0;
   std::ifstream meminfo("/proc/meminfo");
   std::string key, unit;
