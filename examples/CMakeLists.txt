@@ -4,6 +4,8 @@ foreach(example hydrostatic martin_moyce dam_break janosi_wet_bed larocque zhou 
   target_include_directories(${example} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   mps_project_target(${example})
 endforeach()
+# dam_break's 3D models in a translation unit of their own (half the compiler's memory each).
+target_sources(dam_break PRIVATE dam_break_3d.cpp)
 
 # The plain API, no CLI11: Solver, every, run_until with a swapped component.
 add_executable(plain_api plain_api.cpp)

@@ -66,8 +66,8 @@ function(mps_run_and_check name label out)
   cmake_parse_arguments(PARSE_ARGV 3 arg "" "" "RUN;CHECK")
   add_test(NAME ${name}_run COMMAND ${arg_RUN} --out ${_out}/${out})
   add_test(NAME ${name}_check COMMAND ${Python3_EXECUTABLE} ${arg_CHECK})
-  set_tests_properties(${name}_run PROPERTIES FIXTURES_SETUP ${name} LABELS ${label})
-  set_tests_properties(${name}_check PROPERTIES FIXTURES_REQUIRED ${name} LABELS ${label})
+  set_tests_properties(${name}_run PROPERTIES FIXTURES_SETUP ${name} LABELS "${label}")
+  set_tests_properties(${name}_check PROPERTIES FIXTURES_REQUIRED ${name} LABELS "${label}")
 endfunction()
 
 mps_run_and_check(hydrostatic_vtu io hydrostatic_vtu
@@ -119,7 +119,18 @@ add_test(NAME config_files COMMAND ${Python3_EXECUTABLE} ${_val}/check_config.py
 add_test(NAME readme_case_file
   COMMAND ${Python3_EXECUTABLE} ${_val}/check_readme_toml.py ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:martin_moyce>
           ${_out}/readme_case_file)
-set_tests_properties(config_files readme_case_file PROPERTIES LABELS cli)
+# dam_break repeated from its config.toml: in 2D with no gauge or sensor (an
+# empty repeatable option), and in 3D, where the collision distance not given
+# is the 3D default and config.toml records it.
+add_test(NAME config_repeat_dam_break_2d
+  COMMAND ${Python3_EXECUTABLE} ${_val}/check_config_repeat.py $<TARGET_FILE:dam_break> ${_out}/config_repeat_2d
+          collision=0.6 -- --dx 0.04 --end-time 0.02 --threads 1)
+add_test(NAME config_repeat_dam_break_3d
+  COMMAND ${Python3_EXECUTABLE} ${_val}/check_config_repeat.py $<TARGET_FILE:dam_break> ${_out}/config_repeat_3d
+          collision=0.75 -- --dx 0.05 --end-time 0.01 --threads 1 --tank-length 1 --tank-width 0.3
+          --tank-height 0.5 --column-length 0.3 --column-height 0.3 --gauge 0.5)
+set_tests_properties(config_files readme_case_file config_repeat_dam_break_2d config_repeat_dam_break_3d
+  PROPERTIES LABELS cli)
 
 # Quick versions of every case: coarse, short, one physical check each.
 mps_run_and_check(martin_moyce_quick case mm_quick
@@ -162,7 +173,14 @@ mps_run_and_check(dam_break_quick case dam_break_quick
   CHECK ${_val}/check_case.py columns ${_out}/dam_break_quick t_s front_m gauge1_m gauge2_m pressure1_Pa)
 # 3D: the SPHERIC Test 2 case (Kleefsman et al. 2005) at l0 = 0.05 m to the
 # impact on the box, and the general dam_break in 3D with an obstacle.
-mps_case_test(kleefsman kleefsman kleefsman --dx 0.05 --end-time 0.5)
+# The impact run takes ~45 s in release and over 15 min under the sanitizers
+# (label `heavy`, left out of the asan preset, where the short run below and
+# dam_break_3d_quick take the same code through the checker).
+mps_run_and_check(kleefsman_quick "case;heavy" kleefsman_quick RUN kleefsman --dx 0.05 --end-time 0.5
+  CHECK ${_val}/check_case.py kleefsman ${_out}/kleefsman_quick)
+mps_run_and_check(kleefsman_short case kleefsman_short RUN kleefsman --dx 0.05 --end-time 0.02
+  CHECK ${_val}/check_case.py columns ${_out}/kleefsman_short t_s H1_m H2_m H3_m H4_m
+        P1_Pa P2_Pa P3_Pa P4_Pa P5_Pa P6_Pa P7_Pa P8_Pa)
 mps_run_and_check(dam_break_3d_quick case dam_break_3d_quick
   RUN dam_break --dx 0.025 --end-time 0.2 --tank-length 1 --tank-width 0.3 --tank-height 0.5 --column-length 0.3
       --column-height 0.3 --obstacle 0.6,0.7,0.1,0.2,0,0.1 --gauge 0.5 --pressure-sensor 0.05

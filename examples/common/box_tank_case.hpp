@@ -87,11 +87,11 @@ int run_box_tank(const std::string& name, const BoxTankCase& c, Params& prm, con
   std::vector<double> gauge_xy, sensor_xyz;
   for (const auto& g : c.gauges) gauge_xy.insert(gauge_xy.end(), {g.x, g.y});
   for (const auto& p : c.sensors) sensor_xyz.insert(sensor_xyz.end(), p.at.begin(), p.at.end());
-  const double l0d = prm.spacing;
+  const auto built = tank.built_size(prm.spacing);
   run.record(mps::io::JsonObject()
-                 .set("tank_length_m", std::round(tank.tank_length / l0d) * l0d)
-                 .set("tank_width_m", std::round(tank.tank_width / l0d) * l0d)
-                 .set("tank_height_m", std::round(tank.tank_height / l0d) * l0d)
+                 .set("tank_length_m", built[0])
+                 .set("tank_width_m", built[1])
+                 .set("tank_height_m", built[2])
                  .set("water_blocks_m", boxes(tank.water))
                  .set("obstacles_m", boxes(tank.obstacles))
                  .set("gauges_xy_m", gauge_xy)

@@ -29,18 +29,7 @@ struct BasicSetup {
   mps::Parameters<ImplicitModel> implicit;
   mps::harness::RunOptions o;
 
-  explicit BasicSetup(double spacing, mps::harness::RunOptions run) : o(std::move(run)) {
-    wc.spacing = spacing;
-    if constexpr (D == 3) wc.integrator.collision_over_l0 = collision_3d;
-  }
-
-  /// The collision distance / l0 of the 3D examples. On a cubic lattice the
-  /// widest opening of a wall layer is the centre of a lattice square, l0/sqrt(2)
-  /// = 0.71 l0 from its four particles (in 2D the gap is l0/2): at the models'
-  /// 0.6 l0 a fast fluid particle passes into the wall there (measured: the
-  /// SPHERIC Test 2 case at l0 = 0.035 m stopped at t = 0.59 s with a particle
-  /// in the side wall); 0.75 l0 closes the opening.
-  static constexpr double collision_3d = 0.75;
+  explicit BasicSetup(double spacing, mps::harness::RunOptions run) : o(std::move(run)) { wc.spacing = spacing; }
 
   void add_flags(CLI::App& cli) {
     mps::harness::add_run_flags(cli, o);
@@ -67,19 +56,20 @@ struct BasicSetup {
   }
 
   /// The same settings for the models in E dimensions (the general
-  /// dam_break's 3D tank, whose flags are parsed into the 2D setup): every
-  /// described parameter of each model, the scheme, the precision and the run
-  /// options. Gravity keeps E dimensions' default (the last axis vertical).
+  /// dam_break's 3D tank, whose flags are parsed into the 2D setup): the
+  /// scheme, the precision, the run options and every described parameter of
+  /// each model, except that a flag not given keeps E dimensions' default where
+  /// it differs (the 3D collision distance; config.toml records it).
+  /// Gravity keeps E dimensions' default (the last axis vertical).
   template <int E>
-  [[nodiscard]] BasicSetup<E> in_dimensions() const {
+  [[nodiscard]] BasicSetup<E> in_dimensions(CLI::App& cli) const {
     BasicSetup<E> s(double(wc.spacing), o);
     s.scheme = scheme;
     s.precision = precision;
-    const auto all = [](std::string_view, const mps::Spec&, const auto&, const auto&) { return true; };
-    mps::copy_shared_fields(wc, s.wc, all);
-    mps::copy_shared_fields(wc_float, s.wc_float, all);
-    mps::copy_shared_fields(delta, s.delta, all);
-    mps::copy_shared_fields(implicit, s.implicit, all);
+    mps::harness::copy_settings(cli, wc, s.wc);
+    mps::harness::copy_settings(cli, wc_float, s.wc_float);
+    mps::harness::copy_settings(cli, delta, s.delta);
+    mps::harness::copy_settings(cli, implicit, s.implicit);
     return s;
   }
 

@@ -50,10 +50,12 @@ struct Parameters {
   parameters_of<typename Model::integrator> integrator{};
   parameters_of<typename Model::neighbors> neighbors{};
 
-  /// The components' defaults; a pressure scheme may recommend defaults for
-  /// other slots (`recommend(parameters)`, e.g. the diffusive WC-MPS's lower
-  /// artificial viscosity).
+  /// The components' defaults; the integrator may set defaults by dimension
+  /// (the 3D collision distance), and a pressure scheme may recommend defaults
+  /// for other slots (`recommend(parameters)`, e.g. the diffusive WC-MPS's lower
+  /// artificial viscosity), applied in that order.
   Parameters() {
+    if constexpr (requires(Parameters& p) { Model::integrator::recommend(p); }) Model::integrator::recommend(*this);
     if constexpr (requires(Parameters& p) { Model::pressure::recommend(p); }) Model::pressure::recommend(*this);
   }
 

@@ -65,11 +65,17 @@ struct BoxTank {
   [[nodiscard]] static Box snapped(const Box& b, S l0) {
     Box s;
     for (int d = 0; d < 3; ++d) {
-      s.lo[d] = std::round(b.lo[d] / l0) * l0;
-      s.hi[d] = std::round(b.hi[d] / l0) * l0;
+      s.lo[d] = snap(b.lo[d], l0);
+      s.hi[d] = snap(b.hi[d], l0);
     }
     return s;
   }
+
+  /// The tank's inner length, width and height as built (rounded to the lattice) [m].
+  [[nodiscard]] V built_size(S l0) const { return V(snap(tank_length, l0), snap(tank_width, l0), snap(tank_height, l0)); }
+
+  /// A length rounded to the lattice of spacing l0.
+  [[nodiscard]] static S snap(S v, S l0) { return std::round(v / l0) * l0; }
 
   /// Refuses geometry that cannot be built; the message names the part.
   void validate(S l0) const {
@@ -172,7 +178,7 @@ struct BoxTank {
       });
       p.add(cells, Kind::Fluid);
     }
-    const V top(snap(tank_length, l0), snap(tank_width, l0), snap(tank_height, l0));
+    const V top = built_size(l0);
     const auto shell = tank<3, S>(V::Zero(), top, l0, layers.wall, layers.dummy, true);
     p.add(shell.wall, Kind::Wall);
     p.add(shell.dummy, Kind::Dummy);
@@ -197,8 +203,8 @@ struct BoxTank {
   /// The region fluid particles must stay in: up to the centres of the first
   /// wall layer of the tank as built (its edges rounded to the lattice; open above).
   [[nodiscard]] std::pair<V, V> fluid_region(S l0) const {
-    return {V::Constant(-l0 / 2),
-            V(snap(tank_length, l0) + l0 / 2, snap(tank_width, l0) + l0 / 2, std::numeric_limits<S>::infinity())};
+    const V top = built_size(l0);
+    return {V::Constant(-l0 / 2), V(top[0] + l0 / 2, top[1] + l0 / 2, std::numeric_limits<S>::infinity())};
   }
 
   /// No moving walls in a box tank (the model's solver asks every case).
@@ -210,8 +216,6 @@ struct BoxTank {
   }
 
  private:
-  static S snap(S v, S l0) { return std::round(v / l0) * l0; }
-
   /// The solid particles of an obstacle: a cell's layer is its depth in cells
   /// below the nearest face that water can reach (1 = touching it); wall for
   /// layer <= layers.wall, dummy up to layers.total(), none deeper.

@@ -121,6 +121,49 @@ void add_parameter_flags(CLI::App& cli, Params& p, bool skip_existing = false) {
   });
 }
 
+namespace detail {
+/// "slot.key" of every described field whose defaults differ between the
+/// parameters types A and B (NaN and NaN: both unset, the same).
+template <class A, class B>
+std::vector<std::string> differing_defaults() {
+  auto differ = [](const auto& a, const auto& b) { return !(a == b || (a != a && b != b)); };
+  std::vector<std::string> differing;
+  B base{};
+  copy_shared_fields(A{}, base, [&](std::string_view slot, const Spec& s, const auto& theirs, const auto& ours) {
+    if (differ(theirs, ours)) differing.push_back(std::string(slot) + "." + std::string(s.key));
+    return false;
+  });
+  return differing;
+}
+
+/// The effective configuration as TOML: every option, defaults included. An
+/// option not given that has no default (CLI11 writes key="", which it reads
+/// back as one empty value and refuses, e.g. a repeatable option with no
+/// value) becomes a comment.
+inline std::string config_text(const CLI::App& cli) {
+  std::string text = cli.config_to_str(true, true);
+  for (const CLI::Option* opt : cli.get_options()) {
+    if (opt->count() > 0 || opt->get_lnames().empty()) continue;
+    const std::string& key = opt->get_lnames().front();
+    const std::string line = "\n" + key + "=\"\"\n";
+    if (const auto at = text.find(line); at != std::string::npos)
+      text.replace(at, line.size(), "\n# " + key + "= (not given)\n");
+  }
+  return text;
+}
+
+inline bool listed(const std::vector<std::string>& keys, std::string_view slot, const Spec& s) {
+  return std::find(keys.begin(), keys.end(), std::string(slot) + "." + std::string(s.key)) != keys.end();
+}
+
+/// Whether the field's flag was given (on the command line or in the case file).
+inline bool given(const CLI::App& cli, const Spec& s) {
+  if (s.flag.empty()) return false;
+  const auto* opt = cli.get_option_no_throw("--" + std::string(s.flag));
+  return opt != nullptr && opt->count() > 0;
+}
+}  // namespace detail
+
 /// After parsing, for a run of another model than the one whose parameters
 /// the flags write to (`bound`): every flag that was not given (on the command
 /// line or in the case file) takes the other model's default where the two
@@ -129,22 +172,31 @@ void add_parameter_flags(CLI::App& cli, Params& p, bool skip_existing = false) {
 /// Call from a parse-complete callback (before harness::main saves config.toml).
 template <class Bound, class Other>
 void adopt_defaults(CLI::App& cli, Bound& bound, const Other& defaults) {
-  auto differ = [](const auto& a, const auto& b) { return !(a == b || (a != a && b != b)); };  // NaN: both unset
-  std::vector<std::string> differing;  // "slot.key" whose defaults differ between the two models
-  Bound base{};
-  copy_shared_fields(defaults, base, [&](std::string_view slot, const Spec& s, const auto& theirs, const auto& ours) {
-    if (differ(theirs, ours)) differing.push_back(std::string(slot) + "." + std::string(s.key));
-    return false;
-  });
+  const auto differing = detail::differing_defaults<Bound, Other>();
   copy_shared_fields(defaults, bound, [&](std::string_view slot, const Spec& s, const auto& theirs, const auto&) {
-    if (s.flag.empty()) return false;
-    if (std::find(differing.begin(), differing.end(), std::string(slot) + "." + std::string(s.key)) == differing.end())
-      return false;
+    if (!detail::listed(differing, slot, s)) return false;
     auto* opt = cli.get_option_no_throw("--" + std::string(s.flag));
     if (opt == nullptr || opt->count() > 0) return false;
     opt->default_str(exact(theirs));
     return true;
   });
+}
+
+/// The settings the flags wrote to `from` (a model's parameters) copied onto
+/// `to`, a model of another dimension or scalar type: every shared field,
+/// except where the two models' defaults differ and the flag was not given,
+/// where `to` keeps its own default (e.g. the 3D collision distance). Those
+/// options' defaults become `to`'s, and the effective configuration that
+/// harness::main recorded is taken again, so config.toml records what runs.
+template <class From, class To>
+void copy_settings(CLI::App& cli, const From& from, To& to) {
+  const auto differing = detail::differing_defaults<From, To>();
+  copy_shared_fields(from, to, [&](std::string_view slot, const Spec& s, const auto&, const auto& own) {
+    if (!detail::listed(differing, slot, s) || detail::given(cli, s)) return true;
+    if (auto* opt = cli.get_option_no_throw("--" + std::string(s.flag)); opt != nullptr) opt->default_str(exact(own));
+    return false;
+  });
+  if (!detail::effective_config().empty()) detail::effective_config() = detail::config_text(cli);
 }
 
 /// main() body: parses the flags, runs `body`, and maps errors to exit codes
@@ -167,7 +219,7 @@ inline int main(CLI::App& cli, int argc, char** argv, const std::function<int()>
     std::cerr << "\nRun with --help for the options and their ranges.\n";
     return e.get_exit_code();
   }
-  detail::effective_config() = cli.config_to_str(true, true);
+  detail::effective_config() = detail::config_text(cli);
   try {
     return body();
   } catch (const InvalidArgument& e) {

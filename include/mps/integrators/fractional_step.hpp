@@ -67,7 +67,8 @@ struct FractionalStep {
     /// approaching another closer than collision_over_l0 l0 loses the approaching
     /// part of the relative normal velocity, with restitution e. Rarely active in
     /// the bulk; it keeps a fast particle from squeezing between the particles of
-    /// one wall layer in a violent impact. 0 switches it off.
+    /// one wall layer in a violent impact. 0 switches it off. 3D models default
+    /// to collision_over_l0_3d (recommend()).
     double collision_over_l0 = 0.6;
     double restitution = 0.2;       ///< e [-]
     double viscous_number = 0.125;  ///< dt <= viscous_number l0^2 / nu_max
@@ -133,6 +134,21 @@ struct FractionalStep {
       return w;
     }
   };
+
+  /// The collision distance / l0 of 3D models. On a cubic lattice the widest
+  /// opening of a wall layer is the centre of a lattice square, l0/sqrt(2) =
+  /// 0.71 l0 from its four particles (in 2D the gap between two wall particles
+  /// is l0/2 from each): at 0.6 l0 a fast fluid particle passes into the wall
+  /// there (measured: the SPHERIC Test 2 case, Kleefsman et al. 2005, at
+  /// l0 = 0.035 m stopped at t = 0.59 s with a particle in a side wall);
+  /// 0.75 l0 closes the opening.
+  static constexpr double collision_over_l0_3d = 0.75;
+
+  /// Defaults by dimension, set in a model's parameters (mps::Parameters).
+  template <class Params>
+  static void recommend(Params& p) {
+    if constexpr (Params::D == 3) p.integrator.collision_over_l0 = collision_over_l0_3d;
+  }
 
   FractionalStep() : FractionalStep(parameters{}) {}
   explicit FractionalStep(const parameters& p) : prm(p) { validate_fields(p, name); }
