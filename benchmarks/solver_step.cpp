@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <new>
+#include <malloc.h>
 #include <unistd.h>
 
 #include "mps/mps.hpp"
@@ -48,6 +49,11 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 template <class Sim>
 static void measure(benchmark::State& st, Sim& sim, long rss0) {
   for (int k = 0; k < 20; ++k) sim.step();
+  // bytes/particle: what the solver holds, the blocks freed before (the
+  // geometry's growth, the first list build) that the allocator kept
+  // returned to the system first; raw_bytes/particle: without that.
+  const long raw1 = rss_bytes();
+  malloc_trim(0);
   const long rss1 = rss_bytes();
   const auto n = double(sim.particles().size());
   const auto before = sim.state().pass_seconds;
@@ -63,6 +69,7 @@ static void measure(benchmark::State& st, Sim& sim, long rss0) {
   st.counters["fluid_steps/s"] = benchmark::Counter(fluid * steps, benchmark::Counter::kIsRate);
   st.counters["entries/particle"] = double(sim.state().neighbors.list().pairs()) / n;  // list length, skin included
   st.counters["bytes/particle"] = double(rss1 - rss0) / n;
+  st.counters["raw_bytes/particle"] = double(raw1 - rss0) / n;
   st.counters["allocs/step"] = double(allocs) / steps;
   st.counters["neighbors_s"] = (after.neighbors - before.neighbors) / steps;
   st.counters["prediction_s"] = (after.prediction - before.prediction) / steps;

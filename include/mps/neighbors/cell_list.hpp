@@ -143,7 +143,10 @@ class CellList {
 #endif
     if (static_cast<int>(local_.size()) < threads) local_.resize(static_cast<std::size_t>(threads));
     // One pass: each thread fills a contiguous range of particles into its own
-    // buffer (kept between builds), then the buffers are concatenated.
+    // buffer (kept between builds), then the buffers are concatenated. The
+    // first thread's buffer is the list itself, so one thread holds the list
+    // once (no copy), and t threads hold it (2t - 1)/t times. Buffers grow by
+    // what they need, never doubled in size: memory touched is memory used.
     bool overflow = false;
 #pragma omp parallel num_threads(threads)
     {
@@ -154,7 +157,7 @@ class CellList {
 #endif
       const std::size_t b = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
       const std::size_t e = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
-      auto& buf = local_[static_cast<std::size_t>(t)];
+      auto& buf = t == 0 ? out.index : local_[static_cast<std::size_t>(t)];
       std::size_t used = 0;
       for (std::size_t i = b; i < e; ++i) {
         const Point xi = x.col(static_cast<Eigen::Index>(i));
@@ -162,7 +165,7 @@ class CellList {
         // Branch-free filter: every candidate is written, the cursor only
         // advances for a real neighbour (half the time of a branch per pair).
         for_each_range(cell_of_[i], [&](Index rb, Index re_) {
-          if (buf.size() < used + (re_ - rb)) buf.resize(2 * (used + (re_ - rb)) + 64);
+          if (buf.size() < used + (re_ - rb)) buf.resize(used + (re_ - rb) + 4096);
           Index* out_ptr = buf.data();
           for (Index k = rb; k < re_; ++k) {
             const Index j = sorted_[k];
@@ -184,7 +187,8 @@ class CellList {
         }
         if (!overflow) out.index.resize(total);
       }
-      if (!overflow && b < e) std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(used), out.index.begin() + out.offset[b]);
+      if (!overflow && t > 0 && b < e)
+        std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(used), out.index.begin() + out.offset[b]);
     }
     if (overflow) throw InvalidArgument("CellList::neighbor_list: more than 2^32 pairs; reduce N or the radius");
   }
