@@ -319,8 +319,13 @@ TEST_CASE("checkpoints restore bit-identically and refuse other parameters, nami
   auto b = make(d, l0, params_for(d, l0));
   b.restore(dir / "a.mpsc");
   CHECK(b.time() == Approx(0.02).margin(a.dt()));
+  const long resumed_at = b.steps();
   b.run_until(0.04);
   CHECK(b.steps() == a.steps());
+  // Its throughput counts the steps it ran, not the checkpoint's.
+  CHECK(b.steps_run() == a.steps() - resumed_at);
+  CHECK(b.particle_steps_per_second() ==
+        Approx(double(b.particles().size()) * double(b.steps_run()) / b.wall_seconds()));
   CHECK((b.particles().x.array() == a.particles().x.array()).all());
   CHECK((b.particles().p.array() == a.particles().p.array()).all());
 

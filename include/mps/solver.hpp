@@ -120,6 +120,7 @@ class Solver {
   void restore(const std::filesystem::path& path) {
     io::read_checkpoint(path, state_, components());
     restored_ = true;
+    first_step_ = state_.step;
     for (auto& o : observers_) o.calls = o.interval > 0 ? due(o.interval) : 0;
   }
 
@@ -151,15 +152,17 @@ class Solver {
   [[nodiscard]] const kernels::Reference<S>& reference() const noexcept { return state_.reference; }
   [[nodiscard]] const std::vector<std::string>& warnings() const noexcept { return warnings_; }
   [[nodiscard]] std::size_t initial_fluid_count() const noexcept { return initial_fluid_; }
-  /// Wall-clock seconds spent in step().
+  /// Wall-clock seconds spent in step() by this solver (after a restore: since then).
   [[nodiscard]] double wall_seconds() const noexcept { return wall_seconds_; }
-  /// Every particle (fluid, wall, dummy) times the steps, over the wall-clock seconds in step().
+  /// The steps this solver ran (after a restore: since then; steps() counts from t = 0).
+  [[nodiscard]] long steps_run() const noexcept { return state_.step - first_step_; }
+  /// Every particle (fluid, wall, dummy) times the steps run, over the wall-clock seconds in step().
   [[nodiscard]] double particle_steps_per_second() const noexcept {
-    return wall_seconds_ > 0 ? double(state_.particles.size()) * double(state_.step) / wall_seconds_ : 0.0;
+    return wall_seconds_ > 0 ? double(state_.particles.size()) * double(steps_run()) / wall_seconds_ : 0.0;
   }
   /// The same for the fluid particles only: the work a user wants done.
   [[nodiscard]] double fluid_particle_steps_per_second() const noexcept {
-    return wall_seconds_ > 0 ? double(initial_fluid_) * double(state_.step) / wall_seconds_ : 0.0;
+    return wall_seconds_ > 0 ? double(initial_fluid_) * double(steps_run()) / wall_seconds_ : 0.0;
   }
 
  private:
@@ -225,6 +228,7 @@ class Solver {
   double wall_seconds_ = 0;
   S end_time_ = 0;
   bool restored_ = false;  ///< resumed from a checkpoint: observers skip the times it reported
+  long first_step_ = 0;    ///< the step this solver started from (the checkpoint's after a restore)
 };
 
 }  // namespace mps

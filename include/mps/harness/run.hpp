@@ -302,7 +302,7 @@ class Run {
 
     if (o_.frame_every > 0) sim_.every(o_.frame_every, [this](const Sim& s) { frame(s); });
     if (o_.checkpoint_every > 0) sim_.every(o_.checkpoint_every, [this](const Sim& s) { checkpoint(s); });
-    io::Progress progress(o_.end_time);
+    io::Progress progress(o_.end_time, double(sim_.time()), sim_.steps());
     detail::g_signal = 0;
     std::signal(SIGINT, detail::on_signal);
     std::signal(SIGTERM, detail::on_signal);
@@ -356,7 +356,8 @@ class Run {
         .set("simulated_time_s", double(sim_.time()))
         .set("steps", sim_.steps())
         .set("last_dt_s", double(sim_.dt()))
-        .set("wall_time_s", sim_.wall_seconds())
+        .set("steps_this_run", sim_.steps_run())  // after a restart: since the checkpoint
+        .set("wall_time_s", sim_.wall_seconds())      // the same steps' wall-clock time
         .set("particle_steps_per_s", sim_.particle_steps_per_second())
         .set("fluid_particle_steps_per_s", sim_.fluid_particle_steps_per_second())
         .set("neighbour_list_builds", sim_.state().neighbors.builds())
@@ -369,9 +370,12 @@ class Run {
       if (rc == exit_code::done) throw;
       std::cerr << "error: run.json not updated: " << e.what() << '\n';
     }
-    std::fprintf(stderr, "%s: %s after %ld steps, %.1f s wall, %.2f M particle-steps/s (%.2f M fluid); output in %s\n",
-                 name_.c_str(), status.c_str(), sim_.steps(), sim_.wall_seconds(), sim_.particle_steps_per_second() * 1e-6,
-                 sim_.fluid_particle_steps_per_second() * 1e-6, o_.out.string().c_str());
+    const std::string resumed =
+        sim_.steps_run() == sim_.steps() ? "" : " (" + std::to_string(sim_.steps_run()) + " since the restart)";
+    std::fprintf(stderr, "%s: %s after %ld steps%s, %.1f s wall, %.2f M particle-steps/s (%.2f M fluid); output in %s\n",
+                 name_.c_str(), status.c_str(), sim_.steps(), resumed.c_str(), sim_.wall_seconds(),
+                 sim_.particle_steps_per_second() * 1e-6, sim_.fluid_particle_steps_per_second() * 1e-6,
+                 o_.out.string().c_str());
     return rc;
   }
 
