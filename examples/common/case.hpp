@@ -70,6 +70,7 @@ struct BasicSetup {
     mps::harness::copy_settings(cli, wc_float, s.wc_float);
     mps::harness::copy_settings(cli, delta, s.delta);
     mps::harness::copy_settings(cli, implicit, s.implicit);
+    mps::harness::retake_config(cli);
     return s;
   }
 

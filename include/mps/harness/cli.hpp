@@ -174,9 +174,9 @@ template <class Bound, class Other>
 void adopt_defaults(CLI::App& cli, Bound& bound, const Other& defaults) {
   const auto differing = detail::differing_defaults<Bound, Other>();
   copy_shared_fields(defaults, bound, [&](std::string_view slot, const Spec& s, const auto& theirs, const auto&) {
-    if (!detail::listed(differing, slot, s)) return false;
+    if (!detail::listed(differing, slot, s) || detail::given(cli, s)) return false;
     auto* opt = cli.get_option_no_throw("--" + std::string(s.flag));
-    if (opt == nullptr || opt->count() > 0) return false;
+    if (opt == nullptr) return false;
     opt->default_str(exact(theirs));
     return true;
   });
@@ -186,8 +186,8 @@ void adopt_defaults(CLI::App& cli, Bound& bound, const Other& defaults) {
 /// `to`, a model of another dimension or scalar type: every shared field,
 /// except where the two models' defaults differ and the flag was not given,
 /// where `to` keeps its own default (e.g. the 3D collision distance). Those
-/// options' defaults become `to`'s, and the effective configuration that
-/// harness::main recorded is taken again, so config.toml records what runs.
+/// options' defaults become `to`'s; call retake_config after the last copy so
+/// that config.toml records what runs.
 template <class From, class To>
 void copy_settings(CLI::App& cli, const From& from, To& to) {
   const auto differing = detail::differing_defaults<From, To>();
@@ -196,6 +196,11 @@ void copy_settings(CLI::App& cli, const From& from, To& to) {
     if (auto* opt = cli.get_option_no_throw("--" + std::string(s.flag)); opt != nullptr) opt->default_str(exact(own));
     return false;
   });
+}
+
+/// The effective configuration that harness::main recorded after parsing,
+/// taken again after options' defaults changed (copy_settings).
+inline void retake_config(const CLI::App& cli) {
   if (!detail::effective_config().empty()) detail::effective_config() = detail::config_text(cli);
 }
 
