@@ -314,6 +314,8 @@ TEST_CASE("checkpoints restore bit-identically and refuse other parameters, nami
   std::filesystem::create_directories(dir);
   auto a = make(d, l0, params_for(d, l0));
   a.run_until(0.02);
+  const double wall_at_save = a.total_wall_seconds();
+  CHECK(wall_at_save == a.wall_seconds());
   a.save_checkpoint(dir / "a.mpsc");
   a.run_until(0.04);
   auto b = make(d, l0, params_for(d, l0));
@@ -326,6 +328,9 @@ TEST_CASE("checkpoints restore bit-identically and refuse other parameters, nami
   CHECK(b.steps_run() == a.steps() - resumed_at);
   CHECK(b.particle_steps_per_second() ==
         Approx(double(b.particles().size()) * double(b.steps_run()) / b.wall_seconds()));
+  // Its wall time from t = 0 adds the checkpoint's to its own.
+  CHECK(wall_at_save > 0);
+  CHECK(b.total_wall_seconds() == Approx(wall_at_save + b.wall_seconds()));
   CHECK((b.particles().x.array() == a.particles().x.array()).all());
   CHECK((b.particles().p.array() == a.particles().p.array()).all());
 

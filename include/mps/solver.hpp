@@ -111,14 +111,15 @@ class Solver {
 
   /// Writes the full state to a checkpoint file (atomically).
   void save_checkpoint(const std::filesystem::path& path) const {
-    io::write_checkpoint(path, state_, components());
+    io::write_checkpoint(path, state_, components(), total_wall_seconds());
   }
 
   /// Resumes from a checkpoint written by a run of the same case, model and
   /// parameters; the run then continues bit-identically. Call before adding
   /// observers.
   void restore(const std::filesystem::path& path) {
-    io::read_checkpoint(path, state_, components());
+    wall_before_ = io::read_checkpoint(path, state_, components());
+    wall_seconds_ = 0;
     restored_ = true;
     first_step_ = state_.step;
     for (auto& o : observers_) o.calls = o.interval > 0 ? due(o.interval) : 0;
@@ -154,6 +155,10 @@ class Solver {
   [[nodiscard]] std::size_t initial_fluid_count() const noexcept { return initial_fluid_; }
   /// Wall-clock seconds spent in step() by this solver (after a restore: since then).
   [[nodiscard]] double wall_seconds() const noexcept { return wall_seconds_; }
+  /// Wall-clock seconds in step() of every step from t = 0, the segments
+  /// before a restore included (NaN after a restore from a version 2
+  /// checkpoint, which does not record them).
+  [[nodiscard]] double total_wall_seconds() const noexcept { return wall_before_ + wall_seconds_; }
   /// The steps this solver ran (after a restore: since then; steps() counts from t = 0).
   [[nodiscard]] long steps_run() const noexcept { return state_.step - first_step_; }
   /// Every particle (fluid, wall, dummy) times the steps run, over the wall-clock seconds in step().
@@ -229,6 +234,7 @@ class Solver {
   S end_time_ = 0;
   bool restored_ = false;  ///< resumed from a checkpoint: observers skip the times it reported
   long first_step_ = 0;    ///< the step this solver started from (the checkpoint's after a restore)
+  double wall_before_ = 0;  ///< wall-clock seconds of the steps before first_step_ (from the checkpoint)
 };
 
 }  // namespace mps

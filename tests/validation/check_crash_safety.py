@@ -12,7 +12,6 @@ usage: check_crash_safety.py EXECUTABLE WORK_DIR [SEED]
     after a SIGKILL of the first its stale lock does not block the restart;
  5. a file-size limit (ulimit -f) as a full disk: exit 4 naming the file, and
     after the limit is lifted the restart completes bit-identically."""
-import filecmp
 import json
 import os
 import random
@@ -22,6 +21,8 @@ import signal
 import subprocess
 import sys
 import time
+
+import mpsval
 
 exe, work = sys.argv[1], sys.argv[2]
 seed = int(sys.argv[3]) if len(sys.argv) > 3 else 20261214
@@ -53,7 +54,7 @@ def start(out, *extra, env=None):
 
 
 def same(a, b, what):
-    if not filecmp.cmp(path(a), path(b), shallow=False):
+    if not mpsval.same_file(path(a), path(b)):
         failures.append("%s differ: %s vs %s" % (what, a, b))
 
 

@@ -8,7 +8,7 @@ usage: check_robustness.py EXECUTABLE WORK_DIR
  3. damaged checkpoints are refused: truncated, corrupted, wrong version.
  4. SIGINT / SIGTERM: exit 128 + signal, a final checkpoint that restarts, a
     last frame that meshio reads, and no half-written (.part) file."""
-import filecmp
+import json
 import os
 import shutil
 import signal
@@ -17,6 +17,8 @@ import sys
 import time
 
 import meshio
+
+import mpsval
 
 exe, work = sys.argv[1], sys.argv[2]
 shutil.rmtree(work, ignore_errors=True)
@@ -34,7 +36,7 @@ def run(out, *extra, expect=0, threads=1):
 
 
 def same(a, b, what):
-    if not filecmp.cmp(os.path.join(work, a), os.path.join(work, b), shallow=False):
+    if not mpsval.same_file(os.path.join(work, a), os.path.join(work, b)):
         failures.append("%s differ: %s vs %s" % (what, a, b))
 
 
@@ -73,6 +75,36 @@ for name, data, words in (("truncated", good[: len(good) // 2], "truncated"),
         failures.append("%s checkpoint: message lacks %r: %s" % (name, words, r.stderr.strip()[-200:]))
     else:
         print("refused %s checkpoint: %s" % (name, r.stderr.strip().splitlines()[-1]))
+# A version 2 checkpoint (before the wall-clock seconds were recorded) is
+# still read: the same state, its wall time from t = 0 unknown (null).
+def fnv1a(d):
+    h = 1469598103934665603
+    for b in d:
+        h = ((h ^ b) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+v2 = bytearray(good[:mpsval.CHECKPOINT_WALL_TIME.start] + good[mpsval.CHECKPOINT_WALL_TIME.stop:-8])
+v2[7:8] = b"2"
+v2[8:12] = (2).to_bytes(4, "little")
+v2[12:20] = (len(v2) + 8).to_bytes(8, "little")
+v2 += fnv1a(bytes(v2)).to_bytes(8, "little")
+shutil.copytree(os.path.join(work, "first"), os.path.join(work, "from_v2"))
+open(os.path.join(work, "from_v2", "checkpoint.mpsc"), "wb").write(bytes(v2))
+r = run("from_v2", "--end-time", "0.4", "--checkpoint-every", "0.2", "--vtu-every", "0.1",
+        "--restart", os.path.join(work, "from_v2", "checkpoint.mpsc"))
+rec = json.load(open(os.path.join(work, "from_v2", "run.json")))
+if rec["wall_time_total_s"] is not None:
+    failures.append("restart from version 2: wall_time_total_s %r, expected null" % rec["wall_time_total_s"])
+same("straight/probes.csv", "from_v2/probes.csv", "probes after a restart from version 2")
+rec = json.load(open(os.path.join(work, "resumed", "run.json")))
+first = json.load(open(os.path.join(work, "first", "run.json")))
+if not rec["wall_time_total_s"] > rec["wall_time_s"] or abs(
+        rec["wall_time_total_s"] - rec["wall_time_s"] - first["wall_time_total_s"]) > 1e-6 * rec["wall_time_total_s"]:
+    failures.append("resumed run: wall_time_total_s %r is not its wall_time_s %r plus the first segment's %r" % (
+        rec["wall_time_total_s"], rec["wall_time_s"], first["wall_time_total_s"]))
+print("restart from a version 2 checkpoint: same probes; wall time from t = 0: %s (v2), %.3f s (v3)" % (
+    json.load(open(os.path.join(work, "from_v2", "run.json")))["wall_time_total_s"], rec["wall_time_total_s"]))
 r = run("bad_end", "--end-time", "0.1", "--restart", os.path.join(work, "first", "checkpoint.mpsc"), expect=2)
 if "is not after the restart time" not in r.stderr:
     failures.append("end time before restart: %s" % r.stderr.strip()[-200:])

@@ -40,3 +40,21 @@ def martin_moyce_errors(probes, n2):
     sel = (height["tau"] >= 0.5) & (height["tau"] <= 3.0)
     eh = mean_abs_rel_error(probes["tau"], probes["H"], height["tau"][sel], height["H"][sel])
     return ez, eh
+
+
+# Bytes [84, 92) of a checkpoint (version 3) hold the wall-clock seconds the
+# run took, and its last 8 bytes the checksum over them: the only parts of
+# two checkpoints of the same state that differ between runs.
+CHECKPOINT_WALL_TIME = slice(84, 92)
+
+
+def same_file(a, b):
+    """Whether files a and b are byte-identical; checkpoints (.mpsc) are
+    compared without their wall-clock seconds and checksum."""
+    with open(a, "rb") as fa, open(b, "rb") as fb:
+        x, y = fa.read(), fb.read()
+    if a.endswith(".mpsc") and b.endswith(".mpsc"):
+        def strip(d):
+            return d[:CHECKPOINT_WALL_TIME.start] + d[CHECKPOINT_WALL_TIME.stop:-8]
+        return len(x) == len(y) and strip(x) == strip(y)
+    return x == y

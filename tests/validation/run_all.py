@@ -48,6 +48,14 @@ t_start = time.time()
 run_seconds = {}
 
 
+def wall_time(r):
+    """Solver wall time from t = 0 [s]: over every segment of a restarted run
+    (wall_time_total_s), else the last segment's (older run.json files, or a
+    restart from a checkpoint that does not record it)."""
+    total = r.get("wall_time_total_s")
+    return total if total is not None else r["wall_time_s"]
+
+
 def run(exe, name, *flags):
     out = os.path.join(args.out, "runs", name)
     cmd = [os.path.join(args.bin, exe), "--out", out, "--threads", str(args.threads)] + [str(f) for f in flags]
@@ -56,14 +64,14 @@ def run(exe, name, *flags):
         print("run:", " ".join(cmd), flush=True)
         subprocess.run(cmd, check=True, stderr=subprocess.DEVNULL if args.quick else None)
     r = json.load(open(done))
-    run_seconds[name] = r["wall_time_s"]
+    run_seconds[name] = wall_time(r)
     assert r["status"] == "completed" and r["fluid_particles_conserved"], (name, r["status"])
     return out, r
 
 
 def row(case, metric, value, r, formula=""):
     tables.setdefault(case, []).append(
-        (metric, value, r["parameters"]["case"]["spacing_m"], r["particles"]["total"], r["wall_time_s"], formula))
+        (metric, value, r["parameters"]["case"]["spacing_m"], r["particles"]["total"], wall_time(r), formula))
     metrics.setdefault(case, {})[metric] = value
 
 
@@ -375,7 +383,7 @@ if "implicit" in only:
         row(side, "%s Martin & Moyce Z error, l0 = a/%d" % (scheme, round(a / mm_l0)), ez, r)
         row(side, "%s Martin & Moyce H error, l0 = a/%d" % (scheme, round(a / mm_l0)), eh, r)
         row(side, "%s steps (Martin & Moyce)" % scheme, r["steps"], r)
-        walls[("mm", scheme)] = r["wall_time_s"] / r["simulated_time_s"]
+        walls[("mm", scheme)] = wall_time(r) / r["simulated_time_s"]
     zl0, zend = (0.03, 1.4) if args.quick else (0.01, 1.5)  # P1 windows end at t* = 5 (1.24 s), gauges at 1.3 s
     for scheme in schemes:
         extra = ["--scheme", scheme] + (["--courant", "0.1"] if scheme == "implicit-mps" else [])
@@ -387,7 +395,7 @@ if "implicit" in only:
             row(side, "%s CG iterations per step, mean / max (Zhou)" % scheme,
                 r["pressure_solver"]["mean_iterations_per_step"], r,
                 "max %d" % r["pressure_solver"]["max_iterations_per_step"])
-        walls[("zhou", scheme)] = r["wall_time_s"] / r["simulated_time_s"]
+        walls[("zhou", scheme)] = wall_time(r) / r["simulated_time_s"]
     for case in ("mm", "zhou"):
         for scheme in schemes[1:]:
             row(side, "wall time per simulated second, %s / wc-mps, %s" % (
@@ -440,8 +448,8 @@ if "float" in only:
     zname = "zhou_l0_%.3f_c0_default" % zl0
     if zname in run_seconds:
         dz = json.load(open(os.path.join(args.out, "runs", zname, "run.json")))
-        row(side, "wall time per simulated second, float / double, Zhou", (r["wall_time_s"] / r["simulated_time_s"]) /
-            (dz["wall_time_s"] / dz["simulated_time_s"]), r, "same l0, same machine (shared)")
+        row(side, "wall time per simulated second, float / double, Zhou", (wall_time(r) / r["simulated_time_s"]) /
+            (wall_time(dz) / dz["simulated_time_s"]), r, "same l0, same machine (shared)")
 
 # ---- 7. 3D: the SPHERIC Test 2 dam break against a box (Kleefsman et al. 2005) ----
 # Water heights H1-H4 (RMS error over the simulated part of t in [0, 6] s) and
@@ -519,7 +527,7 @@ total = time.time() - t_start
 json.dump(metrics, open(os.path.join(args.out, "metrics.json"), "w"), indent=1)
 with open(os.path.join(args.out, "report.md"), "w") as f:
     f.write("# mps validation report\n\n%s run: %d simulations, %.0f s of solver wall time in all (sum of "
-            "run.json wall_time_s); this invocation took %.0f s%s. Threads: %s.\n\n" % (
+            "run.json wall_time_total_s, from t = 0 over restarts); this invocation took %.0f s%s. Threads: %s.\n\n" % (
                 "quick" if args.quick else "full", len(run_seconds), sum(run_seconds.values()), total,
                 " (runs reused)" if args.reuse else "", args.threads or "all"))
     for case, rows in tables.items():

@@ -37,6 +37,7 @@
 //   simulation error (run.json records it); 4 an I/O or other error (disk
 //   full, a file that cannot be renamed); 128 + signal after SIGINT/SIGTERM.
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -358,6 +359,7 @@ class Run {
         .set("last_dt_s", double(sim_.dt()))
         .set("steps_this_run", sim_.steps_run())  // after a restart: since the checkpoint
         .set("wall_time_s", sim_.wall_seconds())      // the same steps' wall-clock time
+        .set("wall_time_total_s", sim_.total_wall_seconds())  // from t = 0 over every segment (null: unknown)
         .set("particle_steps_per_s", sim_.particle_steps_per_second())
         .set("fluid_particle_steps_per_s", sim_.fluid_particle_steps_per_second())
         .set("neighbour_list_builds", sim_.state().neighbors.builds())
@@ -370,10 +372,13 @@ class Run {
       if (rc == exit_code::done) throw;
       std::cerr << "error: run.json not updated: " << e.what() << '\n';
     }
-    const std::string resumed =
-        sim_.steps_run() == sim_.steps() ? "" : " (" + std::to_string(sim_.steps_run()) + " since the restart)";
-    std::fprintf(stderr, "%s: %s after %ld steps%s, %.1f s wall, %.2f M particle-steps/s (%.2f M fluid); output in %s\n",
-                 name_.c_str(), status.c_str(), sim_.steps(), resumed.c_str(), sim_.wall_seconds(),
+    const bool resumed = sim_.steps_run() != sim_.steps();
+    const std::string since = resumed ? " (" + std::to_string(sim_.steps_run()) + " since the restart)" : "";
+    char total[64] = "";
+    if (resumed && std::isfinite(sim_.total_wall_seconds()))
+      std::snprintf(total, sizeof total, " (%.1f s from t = 0)", sim_.total_wall_seconds());
+    std::fprintf(stderr, "%s: %s after %ld steps%s, %.1f s wall%s, %.2f M particle-steps/s (%.2f M fluid); output in %s\n",
+                 name_.c_str(), status.c_str(), sim_.steps(), since.c_str(), sim_.wall_seconds(), total,
                  sim_.particle_steps_per_second() * 1e-6, sim_.fluid_particle_steps_per_second() * 1e-6,
                  o_.out.string().c_str());
     return rc;

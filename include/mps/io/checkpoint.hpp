@@ -2,9 +2,10 @@
 // Checkpoint files: the full solver state in one versioned binary file, so a
 // run can be resumed bit-identically.
 //
-// Layout (little-endian, version 2):
-//   "MPSCKPT2" | u32 version | u64 file size | u32 D | u32 sizeof(S) | u64 N
+// Layout (little-endian, version 3):
+//   "MPSCKPT3" | u32 version | u64 file size | u32 D | u32 sizeof(S) | u64 N
 //   | u64 moving walls | f64 time | i64 step | f64 dt | i64 list builds | i64 reorders
+//   | f64 wall-clock seconds the steps up to this state took, over every segment
 //   | u64 C, C x (string slot, string component)      the model's components
 //   | u64 K, K x (string key, f64 value)              every described parameter
 //   | walls: D x f64 velocity, f64 start, f64 stop
@@ -17,7 +18,8 @@
 // list is rebuilt on restore from the saved build positions, which reproduces
 // it exactly. Files are written under a temporary name and renamed when
 // complete. A truncated, corrupted or wrong-version file is refused with a
-// message saying which.
+// message saying which. Version 2 (without the wall-clock seconds) is still
+// read; its wall time is unknown (NaN).
 
 #include <chrono>
 #include <cstdint>
@@ -25,6 +27,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -46,8 +49,10 @@ class DamagedCheckpoint : public InvalidArgument {
   using InvalidArgument::InvalidArgument;
 };
 
-inline constexpr char checkpoint_magic[8] = {'M', 'P', 'S', 'C', 'K', 'P', 'T', '2'};
-inline constexpr std::uint32_t checkpoint_version = 2;
+inline constexpr char checkpoint_magic[8] = {'M', 'P', 'S', 'C', 'K', 'P', 'T', '3'};
+inline constexpr std::uint32_t checkpoint_version = 3;
+/// The oldest version read_checkpoint still reads.
+inline constexpr std::uint32_t checkpoint_oldest_version = 2;
 
 namespace detail {
 inline std::uint64_t fnv1a(const char* data, std::size_t n) {
@@ -129,10 +134,11 @@ std::vector<std::pair<std::string, double>> parameter_keys(const St& s) {
 }  // namespace detail
 
 /// Writes the state of a solver (solver::State) atomically to `path`.
-/// `components` are the model's (slot, name) pairs (Solver::components()).
+/// `components` are the model's (slot, name) pairs (Solver::components());
+/// `wall_seconds` the wall-clock time the steps up to this state took.
 template <class St>
 void write_checkpoint(const std::filesystem::path& path, const St& s,
-                      const std::vector<std::pair<std::string, std::string>>& components) {
+                      const std::vector<std::pair<std::string, std::string>>& components, double wall_seconds) {
   constexpr int D = St::D;
   using S = typename St::S;
   const auto& P = s.particles;
@@ -150,6 +156,7 @@ void write_checkpoint(const std::filesystem::path& path, const St& s,
   w.put(double(s.dt));
   w.put(std::int64_t(s.neighbors.builds()));
   w.put(std::int64_t(s.neighbors.reorders()));
+  w.put(wall_seconds);
   w.put(std::uint64_t(components.size()));
   for (const auto& [slot, name] : components) {
     w.put_string(slot);
@@ -192,9 +199,11 @@ void write_checkpoint(const std::filesystem::path& path, const St& s,
   f.commit();
 }
 
-/// Loads a checkpoint into `s` (built with the same case, model and parameters).
+/// Loads a checkpoint into `s` (built with the same case, model and
+/// parameters). Returns the wall-clock seconds the steps up to it took (NaN
+/// from a version 2 file).
 template <class St>
-void read_checkpoint(const std::filesystem::path& path, St& s,
+double read_checkpoint(const std::filesystem::path& path, St& s,
                      const std::vector<std::pair<std::string, std::string>>& components) {
   constexpr int D = St::D;
   using S = typename St::S;
@@ -207,9 +216,9 @@ void read_checkpoint(const std::filesystem::path& path, St& s,
   r.get_bytes(magic, sizeof magic);
   if (std::memcmp(magic, checkpoint_magic, 7) != 0) throw DamagedCheckpoint("checkpoint " + file + " is not an mps checkpoint");
   const auto version = r.get<std::uint32_t>();
-  if (version != checkpoint_version || magic[7] != checkpoint_magic[7])
-    throw InvalidArgument("checkpoint " + file + " has version " + std::to_string(version) + "; this build reads version " +
-                          std::to_string(checkpoint_version));
+  if (version < checkpoint_oldest_version || version > checkpoint_version || magic[7] != char('0' + version))
+    throw InvalidArgument("checkpoint " + file + " has version " + std::to_string(version) + "; this build reads versions " +
+                          std::to_string(checkpoint_oldest_version) + " to " + std::to_string(checkpoint_version));
   const auto size = r.get<std::uint64_t>();
   if (buf.size() < size)
     throw DamagedCheckpoint("checkpoint " + file + " is truncated (" + std::to_string(buf.size()) + " of " +
@@ -231,6 +240,7 @@ void read_checkpoint(const std::filesystem::path& path, St& s,
   const auto step = r.get<std::int64_t>();
   const double dt = r.get<double>();
   const auto builds = r.get<std::int64_t>(), reorders = r.get<std::int64_t>();
+  const double wall_seconds = version >= 3 ? r.get<double>() : std::numeric_limits<double>::quiet_NaN();
   const auto ncomp = r.get<std::uint64_t>();
   for (std::uint64_t k = 0; k < ncomp; ++k) {
     const std::string slot = r.get_string(), name = r.get_string();
@@ -280,6 +290,7 @@ void read_checkpoint(const std::filesystem::path& path, St& s,
   s.step = long(step);
   s.dt = S(dt);
   s.neighbors.restore(x_at_build, long(builds), long(reorders));
+  return wall_seconds;
 }
 
 }  // namespace mps::io
