@@ -1,6 +1,7 @@
 // The diffusive WC-MPS scheme and the wall pressure extrapolated from the
 // fluid: the diffusion vanishes on still water in the hydrostatic state and
-// conserves the fluid's total number density; the extrapolation gives every
+// conserves the fluid's total number density; the continuity rate is the time
+// derivative of the number density sum; the extrapolation gives every
 // solid particle rho0 g x its depth under an exactly hydrostatic fluid; still
 // water started hydrostatic stays at rest with the hydrostatic bed pressure; a restart is bit-identical (the
 // number density is state).
@@ -89,6 +90,56 @@ TEST_CASE("delta-WC-MPS: the diffusion conserves the total fluid number density"
   INFO("sum D = " << sum << ", sum |D| = " << magnitude);
   CHECK(nonzero == P.count(mps::Kind::Fluid));
   CHECK(std::abs(sum) <= 1e-12 * magnitude);
+}
+
+TEST_CASE("delta-WC-MPS: the continuity rate is the time derivative of the number density sum", "[pressure][delta]") {
+  // A disordered fluid in a flow u = A (sin ky, cos kx) beside resting walls,
+  // against the brute-force derivative of n_i = sum_j w(|x_j - x_i|) along
+  // the particle paths (central difference, every particle).
+  auto sim = still_tank(still_params(0.02));
+  auto& s = sim.state();
+  auto& P = s.particles;
+  const double l0 = 0.02, A = 0.5, k = 2 * M_PI / kWidth;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.08 * l0, 0.08 * l0);  // within the list's skin
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != mps::Kind::Fluid) continue;
+    const auto c = Eigen::Index(i);
+    P.x(0, c) += jitter(rng), P.x(1, c) += jitter(rng);
+    P.u(0, c) = A * std::sin(k * P.x(1, c)), P.u(1, c) = A * std::cos(k * P.x(0, c));
+  }
+  s.pressure.prm.delta = 0;
+  s.pressure.prm.surface_test = false;
+  s.pressure.prm.keep_negative_pressure = true;
+  const double dt = 1e-6, eps = 1e-6;
+  auto rates = [&](bool exact) {
+    auto st = s;
+    st.pressure.prm.exact_rate = exact;
+    const mps::ScalarField<double> before = st.particles.n;
+    st.pressure.update(st, dt);
+    return mps::ScalarField<double>((st.particles.n - before) / dt);
+  };
+  const mps::ScalarField<double> exact = rates(true), divergence = rates(false);
+  auto count = [&](std::size_t i, double t) {
+    const Eigen::Vector2d xi = P.x.col(Eigen::Index(i)) + t * P.u.col(Eigen::Index(i));
+    double n = 0;
+    for (std::size_t j = 0; j < P.size(); ++j)
+      if (j != i) n += s.kernel((P.x.col(Eigen::Index(j)) + t * P.u.col(Eigen::Index(j)) - xi).norm());
+    return n;
+  };
+  double worst = 0, worst_div = 0, largest = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != mps::Kind::Fluid) continue;
+    const double reference = (count(i, eps) - count(i, -eps)) / (2 * eps);
+    largest = std::max(largest, std::abs(reference));
+    worst = std::max(worst, std::abs(exact[Eigen::Index(i)] - reference));
+    worst_div = std::max(worst_div, std::abs(divergence[Eigen::Index(i)] - reference));
+  }
+  INFO("max |dn/dt| " << largest << " 1/s; worst error: exact rate " << worst << ", -n div u " << worst_div);
+  CHECK(largest > 1.0);
+  CHECK(worst <= 1e-6 * largest);
+  // The MPS divergence form is not that derivative on a disordered arrangement.
+  CHECK(worst_div > 0.1 * largest);
 }
 
 TEST_CASE("fluid-extrapolated walls: every solid particle reads rho0 g x its depth under still water",

@@ -22,4 +22,12 @@ concept Kernel = requires(const K& k, typename K::scalar r) {
   requires std::constructible_from<K, typename K::scalar>;
 };
 
+/// A kernel that also gives its slope dw/dr(r) [1/m] for 0 < r < re (0 beyond),
+/// so that the time derivative of a number density can be summed exactly
+/// (pressure::DeltaWcMps).
+template <class K>
+concept DifferentiableKernel = Kernel<K> && requires(const K& k, typename K::scalar r) {
+  { k.derivative(r) } -> std::same_as<typename K::scalar>;
+};
+
 }  // namespace mps::kernels

@@ -28,10 +28,17 @@ struct Cubic {
     return s * s * s;
   }
 
+  /// dW/dr = -3 (1 - r/re)^2 / re for r < re, 0 beyond.
+  [[nodiscard]] constexpr S derivative(S r) const noexcept {
+    if (r >= re) return S(0);
+    const S s = S(1) - r * inv_re;
+    return S(-3) * s * s * inv_re;
+  }
+
   S re;
   S inv_re;
 };
 
-static_assert(kernels::Kernel<Cubic<>>);
+static_assert(kernels::DifferentiableKernel<Cubic<>>);
 
 }  // namespace mps::kernels

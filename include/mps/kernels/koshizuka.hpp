@@ -30,9 +30,16 @@ struct Koshizuka {
     return re / r - S(1);
   }
 
+  /// dW/dr = -re / r^2 for 0 < r < re, 0 beyond (-infinity at r = 0).
+  [[nodiscard]] constexpr S derivative(S r) const noexcept {
+    if (r >= re) return S(0);
+    if (r <= S(0)) return -std::numeric_limits<S>::infinity();
+    return -re / (r * r);
+  }
+
   S re;
 };
 
-static_assert(kernels::Kernel<Koshizuka<>>);
+static_assert(kernels::DifferentiableKernel<Koshizuka<>>);
 
 }  // namespace mps::kernels

@@ -8,9 +8,26 @@
 // taken out of the diffused difference). In every step, at the predicted
 // positions x* and velocities u*:
 //
-//   dn_i/dt = -n_i <div u*>_i + D_i                         (continuity, Koshizuka & Oka 1996 divergence)
+//   dn_i/dt = sum_j w'(r_ij) (u_j - u_i).r_ij / r_ij + D_i  (continuity: the time derivative of n_i = sum_j w(r_ij))
 //   D_i     = delta h c0 kappa 2d/(lambda n0) sum_j [p_j - p_i - rho0 g.(x_j - x_i)] w_ij
 //   n_i    <- n_i + dt dn_i/dt,  p_i = EOS(n_i / n0)
+//
+// with r_ij = x_j - x_i and w' = dw/dr. The first sum is the exact rate of
+// change of the number density of Koshizuka & Oka (1996, eq. 4) along the
+// particle paths, the MPS counterpart of the SPH continuity equation
+// d rho_i/dt = sum_j m_j (u_i - u_j).grad W_ij (Monaghan 1992, Annu. Rev.
+// Astron. Astrophys. 30:543, eq. 3.3), which is likewise the time derivative
+// of the density summation: the evolved n changes exactly as the particle
+// arrangement does, and keeps its own level (no deficiency at the free
+// surface). exact_rate = false uses -n_i <div u*>_i with the MPS divergence
+// (Koshizuka & Oka 1996, eq. 8) instead, which is not that derivative: a
+// particle sliding at speed U one l0 from a wall of particles reads from the
+// wall pairs a spurious +-0.0067 U/l0 (cubic weight, re = 3.1 l0), a
+// number-density swing of ~0.2 % per lattice spacing passed (~0.4 rho g H on
+// the Zhou wall at c0 = 34 m/s), and random particle motion likewise
+// leaves pressure noise. Measured on the Zhou sensor P1 (face sensor, noise
+// as the validation report defines it, t* in [3.2, 5]): 0.076 against 0.23
+// rho g H at l0 = 0.015 m, 0.056 against 0.19 at l0 = 0.01 m.
 //
 // where p_j = EOS(n_j / n0) is the pressure of the evolved number density
 // (unclamped), kappa = n0 / (rho0 c0^2) converts a pressure difference into a
@@ -28,9 +45,10 @@
 //    fluid pairs enter it, so sum_i D_i = 0: the diffusion conserves the total
 //    fluid number density sum_i n_i (the discrete mass, n_i / n0 = rho_i / rho0).
 //
-// The divergence runs over the neighbours the boundary admits for the
-// continuity equation (fluid, wall and dummy particles for WallAndDummy: a
-// fluid particle approaching a wall is compressed by it). The free surface is
+// The rate runs over the neighbours the boundary admits for the continuity
+// equation (fluid, wall and dummy particles for WallAndDummy: a fluid
+// particle approaching a wall is compressed by it). exact_rate needs the
+// kernel's slope (kernels::DifferentiableKernel). The free surface is
 // found as in WC-MPS, by the beta-test on the number density recounted at x*
 // (Jafari Nodoushan et al. 2015, eq. 22), and gets p = 0 with the number
 // density that goes with it, n = n0: the divergence of a particle with half a
@@ -63,6 +81,7 @@
 #include "mps/boundary/concept.hpp"
 #include "mps/core/error.hpp"
 #include "mps/core/parameter.hpp"
+#include "mps/kernels/concept.hpp"
 #include "mps/operators/gradient.hpp"
 #include "mps/operators/laplacian.hpp"
 #include "mps/pressure/concept.hpp"
@@ -101,12 +120,17 @@ struct DeltaWcMps {
     bool hydrostatic_correction = true;   ///< take the hydrostatic part out of the diffused pressure
     bool keep_negative_pressure = false;  ///< false: fluid p < 0 is set to 0
     bool surface_test = true;             ///< beta-test surface particles get p = 0 and n = n0
+    bool exact_rate = true;               ///< continuity: dn/dt = d/dt sum_j w(r_ij); false: -n div u
     template <class V>
     void describe(V& v) {
       v(Spec{.key = "surface_test", .flag = "surface-test",
              .label = "free-surface particles (beta-test on the recounted n) get p = 0 and n = n0",
              .note = "false: p from the evolved n everywhere"},
         surface_test);
+      v(Spec{.key = "exact_rate", .flag = "exact-rate",
+             .label = "continuity equation as the time derivative of the number density sum",
+             .note = "false: -n times the MPS divergence (Koshizuka & Oka 1996)"},
+        exact_rate);
       v(Spec{.key = "delta", .flag = "delta", .label = "density diffusion coefficient (delta)",
              .note = "D = delta h c0 lap(n), h = re/2; 0 switches the diffusion off", .lo = 0, .hi = 1},
         delta);
@@ -176,12 +200,15 @@ struct DeltaWcMps {
 
   template <class St>
   void update(St& s, typename St::S dt) {
+    static_assert(kernels::DifferentiableKernel<typename St::kernel_type>,
+                  "pressure::DeltaWcMps needs a kernel with derivative(r) (kernels::DifferentiableKernel)");
     using S = typename St::S;
     using B = typename St::boundary_type;
     auto& P = s.particles;
     const auto c = s.context();
     const S n0 = s.reference.n0;
     const S div_scale = operators::gradient_scale<St::D>(n0);
+    const bool exact = prm.exact_rate;
     const S diff_scale = diffusion_scale(s);
     const bool correct = prm.hydrostatic_correction;
     const Vec<St::D, S> rho_g = s.eos.density() * s.params.gravity;
@@ -196,14 +223,22 @@ struct DeltaWcMps {
       const auto k = static_cast<Eigen::Index>(i);
       const Vec<St::D, S> u_i = P.u.col(k);
       DiffusionSum<typename St::eos_type, St::D, S> diff{s.eos, P.n, n0, s.eos.pressure(P.n[k] / n0), rho_g, correct};
-      S count = 0, div = 0;
+      S count = 0, div = 0;  // div: the exact rate's sum, or the MPS divergence's
       c.for_each_pair(i, operators::All{}, [&](const auto& pr) {
         if (counted(pr.j)) count += pr.w;
-        if (continuity(pr.j)) div += (P.u.col(pr.j) - u_i).dot(pr.r) * pr.w / pr.r2;
+        if (continuity(pr.j)) {
+          const S approach = (P.u.col(pr.j) - u_i).dot(pr.r);
+          if (exact) {
+            const S r = std::sqrt(pr.r2);
+            div += s.kernel.derivative(r) * approach / r;
+          } else
+            div += approach * pr.w / pr.r2;
+        }
         if (kind[pr.j] == Kind::Fluid) diff(pr);
       });
       surface_[i] = prm.surface_test && s.free_surface.is_surface(count, n0);
-      rate_[i] = double(-P.n[k] * div_scale * div + diff_scale * diff.sum);
+      const S continuity_rate = exact ? div : -P.n[k] * div_scale * div;
+      rate_[i] = double(continuity_rate + diff_scale * diff.sum);
     });
     operators::for_each_target(P.size(), boundary::fluid(kind), [&](std::size_t i) {
       const auto k = static_cast<Eigen::Index>(i);
