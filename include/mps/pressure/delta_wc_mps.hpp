@@ -51,11 +51,12 @@
 // kernel's slope (kernels::DifferentiableKernel). The free surface is
 // found as in WC-MPS, by the beta-test on the number density recounted at x*
 // (Jafari Nodoushan et al. 2015, eq. 22), and gets p = 0 with the number
-// density that goes with it, n = n0: the divergence of a particle with half a
-// neighbourhood is biased, and its evolved n would drift (measured: +3 % in
-// 1 s of still water), then kick the particle when it rejoins the bulk.
-// (surface_test = false: p from the evolved n everywhere, as in delta-SPH;
-// measured noisier here: Zhou P1 noise 0.58 against 0.28 rho g H at l0 = 0.02 m.)
+// density that goes with it, n = n0: with the divergence form the rate of a
+// particle with half a neighbourhood is biased, and its evolved n would drift
+// (measured: +3 % in 1 s of still water), then kick the particle when it
+// rejoins the bulk. (surface_test = false: p from the evolved n everywhere, as
+// in delta-SPH; measured noisier with the divergence form: Zhou P1 noise 0.58
+// against 0.28 rho g H at l0 = 0.02 m; not measured with the exact rate.)
 // Negative fluid pressures are clamped to zero unless keep_negative_pressure,
 // as in pressure::WcMps. The initial number density follows the particles'
 // initial pressure (n = n0 EOS^-1(p)): a case that starts in the hydrostatic
