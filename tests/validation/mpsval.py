@@ -58,3 +58,30 @@ def same_file(a, b):
             return d[:CHECKPOINT_WALL_TIME.start] + d[CHECKPOINT_WALL_TIME.stop:-8]
         return len(x) == len(y) and strip(x) == strip(y)
     return x == y
+
+
+def moving_average(y, window):
+    """Centred moving average of a uniformly sampled signal over `window`
+    samples (at least 1), the same length as y."""
+    window = max(1, int(window))
+    return np.convolve(y, np.ones(window) / window, mode="same")
+
+
+def zhou_reflected_wave(t, h, after=1.0, level=0.2, until=2.2):
+    """The wave reflected from the downstream wall of the Zhou et al. (1999)
+    tank at a gauge: (arrival, height). The arrival is the first time after
+    `after` [s] at which h [m] reaches `level` [m] (linearly interpolated
+    between samples; the first passage stays below 0.15 m at both gauges in
+    the experiment), the height the maximum of h over [after, until] s.
+    arrival is nan if h never reaches `level` in the window."""
+    t, h = np.asarray(t, float), np.asarray(h, float)
+    m = (t >= after) & (t <= until)
+    t, h = t[m], h[m]
+    if not len(t):
+        return float("nan"), float("nan")
+    up = np.nonzero(h >= level)[0]
+    arrival = float("nan")
+    if len(up):
+        k = int(up[0])
+        arrival = float(t[k]) if k == 0 else float(t[k - 1] + (level - h[k - 1]) * (t[k] - t[k - 1]) / (h[k] - h[k - 1]))
+    return arrival, float(h.max())

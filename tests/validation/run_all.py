@@ -4,7 +4,8 @@ and writes into one folder a PNG per compared quantity, metrics.json and
 report.md (a table per case: metric, value, resolution, particles, wall time).
 
 usage: run_all.py --bin build/release/examples --out out/validation [--quick]
-                  [--only martin_moyce,janosi,larocque,zhou,implicit,float,kleefsman] [--threads N]
+                  [--only martin_moyce,janosi,larocque,zhou,implicit,delta,float,kleefsman] [--threads N]
+                  [--zhou-fine]
                   [--kleefsman-dx 0.025,0.0125]
 --quick runs coarse, short versions (minutes) to check the pipeline.
 The 3D case (kleefsman, Kleefsman et al. 2005) is not in the default --only:
@@ -33,7 +34,9 @@ ap = argparse.ArgumentParser()
 ap.add_argument("--bin", required=True)
 ap.add_argument("--out", required=True)
 ap.add_argument("--quick", action="store_true")
-ap.add_argument("--only", default="martin_moyce,janosi,larocque,zhou,implicit,float")
+ap.add_argument("--only", default="martin_moyce,janosi,larocque,zhou,implicit,delta,float")
+ap.add_argument("--zhou-fine", action="store_true",
+                help="add the diffusive scheme's Zhou run at l0 = 0.005 m to 1.3 s (about 1 h on one thread)")
 ap.add_argument("--threads", type=int, default=0)
 ap.add_argument("--kleefsman-dx", default="0.025,0.0125", help="resolutions [m] of the 3D case, comma-separated")
 ap.add_argument("--kleefsman-end", type=float, default=6.0, help="end time [s] of the 3D case")
@@ -56,11 +59,16 @@ def wall_time(r):
     return total if total is not None else r["wall_time_s"]
 
 
+ran = {}  # name -> command of the runs of this invocation (a section repeating one reads it)
+
+
 def run(exe, name, *flags):
     out = os.path.join(args.out, "runs", name)
     cmd = [os.path.join(args.bin, exe), "--out", out, "--threads", str(args.threads)] + [str(f) for f in flags]
     done = os.path.join(out, "run.json")
-    if not (args.reuse and os.path.exists(done) and json.load(open(done))["status"] == "completed"):
+    again = ran.get(name) == cmd
+    ran[name] = cmd
+    if not again and not (args.reuse and os.path.exists(done) and json.load(open(done))["status"] == "completed"):
         print("run:", " ".join(cmd), flush=True)
         subprocess.run(cmd, check=True, stderr=subprocess.DEVNULL if args.quick else None)
     r = json.load(open(done))
@@ -90,6 +98,67 @@ def save(fig, name):
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, name), dpi=110)
     plt.close(fig)
+
+
+def reflected_wave_rows(side, label, p, r):
+    """Arrival time and height of the wave reflected from the downstream wall
+    at H1 and H2 against the experiment (mpsval.zhou_reflected_wave; the
+    simulated gauge through its 20 ms moving average), for runs to 2.2 s."""
+    if p["t_s"][-1] < 2.2:
+        return
+    dt_probe = float(np.median(np.diff(p["t_s"])))
+    for gname in ("H1", "H2"):
+        gd = mpsval.data("zhou_1999_gauge_%s.csv" % gname)
+        te, he = mpsval.zhou_reflected_wave(gd["t_s_raw"] - 3.42, gd["h_m"])
+        ts, hs = mpsval.zhou_reflected_wave(p["t_s"], mpsval.moving_average(p[gname + "_m"], round(0.02 / dt_probe)))
+        row(side, "%sZhou %s reflected wave arrival [s]" % (label, gname), ts, r,
+            "first h >= 0.2 m after t = 1 s (20 ms average); experiment %.3f s" % te)
+        row(side, "%sZhou %s reflected wave arrival - experiment [s]" % (label, gname), ts - te, r)
+        row(side, "%sZhou %s reflected wave height [m]" % (label, gname), hs, r,
+            "max of h over t in [1, 2.2] s (20 ms average); experiment %.3f m" % he)
+
+
+def zhou_rows(side, label, out, r):
+    """The Zhou gauges before the reflected wave, the reflected wave (runs to
+    2.2 s) and, for each P1 sensor, the noise, the mean, the first peak and
+    its time and the second peak (runs past t* = 6.5) of one run."""
+    h1, h2 = mpsval.data("zhou_1999_gauge_H1.csv"), mpsval.data("zhou_1999_gauge_H2.csv")
+    p = mpsval.read_csv(os.path.join(out, "probes.csv"))
+    for gname, gd in (("H1", h1), ("H2", h2)):
+        t = gd["t_s_raw"] - 3.42
+        m = (t >= 0) & (t <= min(1.3, p["t_s"][-1]))
+        row(side, "%s Zhou %s RMS error, t <= 1.3 s [m]" % (label, gname),
+            mpsval.rms_error(p["t_s"], p[gname + "_m"], t[m], gd["h_m"][m]), r)
+    reflected_wave_rows(side, label + " ", p, r)
+    ts = p["t_s"] * math.sqrt(G / 0.6)
+    dt_probe = float(np.median(np.diff(p["t_s"])))
+    p1 = mpsval.data("zhou_1999_pressure_P1.csv")
+    second_exp = float(p1["pstar"][(p1["tstar"] >= 5) & (p1["tstar"] <= 6.5)].max())
+    for col, sensor in (("P1_Pa", "wall-particle mean"), ("P1_face_Pa", "face 0.115-0.205 m"),
+                       ("P1_point_0.12m_Pa", "point at 0.12 m"), ("P1_band_Pa", "band 0.07-0.16 m")):
+        if col not in p:
+            continue
+        ps = p[col] / (RHO * G * 0.6)
+        smooth = mpsval.moving_average(ps, round(0.02 / dt_probe))
+        ma5 = mpsval.moving_average(ps, round(0.005 / dt_probe))
+        sel = (ts >= 3.2) & (ts <= 5)
+        first = (ts >= 2.3) & (ts <= 3.5)
+        if sel.any():
+            row(side, "%s Zhou P1 noise / rho g H, %s" % (label, sensor),
+                float(np.sqrt(np.mean((ps[sel] - smooth[sel]) ** 2))), r,
+                "RMS of raw minus its 20 ms moving average, t* in [3.2, 5]")
+            row(side, "%s Zhou P1 mean / rho g H, %s" % (label, sensor), float(ps[sel].mean()), r,
+                "t* in [3.2, 5] (Buchner 2002: 0.545)")
+        if first.any():
+            kmax = int(np.argmax(np.where(first, ma5, -np.inf)))
+            row(side, "%s Zhou P1 first peak / rho g H, %s" % (label, sensor), float(ma5[kmax]), r,
+                "max of the 5 ms moving average, t* in [2.3, 3.5], at t* = %.2f (measured 0.69)" % ts[kmax])
+            row(side, "%s Zhou P1 first peak time t*, %s" % (label, sensor), float(ts[kmax]), r)
+        if ts[-1] >= 6.5:
+            second = (ts >= 5) & (ts <= 6.5)
+            k2 = int(np.argmax(np.where(second, ma5, -np.inf)))
+            row(side, "%s Zhou P1 second peak / rho g H, %s" % (label, sensor), float(ma5[k2]), r,
+                "max of the 5 ms moving average, t* in [5, 6.5], at t* = %.2f (measured %.3f)" % (ts[k2], second_exp))
 
 
 # ---- 1. Martin & Moyce (1952) -------------------------------------------------
@@ -260,6 +329,7 @@ if "zhou" in only:
             m = (t >= 0) & (t <= tsim[-1])
             row(case, "%s RMS error [m]" % gname, mpsval.rms_error(tsim, p[gname + "_m"], t[m], g["h_m"][m]), r,
                 "sqrt(mean (h_sim - h_exp)^2) over the recorded window, t = t_raw - 3.42 s")
+        reflected_wave_rows(case, "", p, r)
         ps = p["P1_Pa"] / (RHO * G * H)
         ts = tsim * math.sqrt(G / H)
         # Peaks of the 20 ms moving average (raw WC-MPS pressure is noisy): the
@@ -307,39 +377,6 @@ if "zhou" in only:
         ax.grid(alpha=0.3)
         save(fig, "zhou_P1_%s.png" % label)
 
-def zhou_rows(side, label, out, r):
-    """The Zhou gauges before the reflected wave and the P1 noise, mean and first peak of one run."""
-    h1, h2 = mpsval.data("zhou_1999_gauge_H1.csv"), mpsval.data("zhou_1999_gauge_H2.csv")
-    p = mpsval.read_csv(os.path.join(out, "probes.csv"))
-    for gname, gd in (("H1", h1), ("H2", h2)):
-        t = gd["t_s_raw"] - 3.42
-        m = (t >= 0) & (t <= min(1.3, p["t_s"][-1]))
-        row(side, "%s Zhou %s RMS error, t <= 1.3 s [m]" % (label, gname),
-            mpsval.rms_error(p["t_s"], p[gname + "_m"], t[m], gd["h_m"][m]), r)
-    ts = p["t_s"] * math.sqrt(G / 0.6)
-    dt_probe = float(np.median(np.diff(p["t_s"])))
-    for col, sensor in (("P1_Pa", "wall-particle mean"), ("P1_face_Pa", "face 0.115-0.205 m"),
-                       ("P1_point_0.12m_Pa", "point at 0.12 m"), ("P1_band_Pa", "band 0.07-0.16 m")):
-        if col not in p:
-            continue
-        ps = p[col] / (RHO * G * 0.6)
-        k20, k5 = max(1, int(round(0.02 / dt_probe))), max(1, int(round(0.005 / dt_probe)))
-        smooth = np.convolve(ps, np.ones(k20) / k20, mode="same")
-        ma5 = np.convolve(ps, np.ones(k5) / k5, mode="same")
-        sel = (ts >= 3.2) & (ts <= 5)
-        first = (ts >= 2.3) & (ts <= 3.5)
-        if sel.any():
-            row(side, "%s Zhou P1 noise / rho g H, %s" % (label, sensor),
-                float(np.sqrt(np.mean((ps[sel] - smooth[sel]) ** 2))), r,
-                "RMS of raw minus its 20 ms moving average, t* in [3.2, 5]")
-            row(side, "%s Zhou P1 mean / rho g H, %s" % (label, sensor), float(ps[sel].mean()), r,
-                "t* in [3.2, 5] (Buchner 2002: 0.545)")
-        if first.any():
-            kmax = int(np.argmax(np.where(first, ma5, -np.inf)))
-            row(side, "%s Zhou P1 first peak / rho g H, %s" % (label, sensor), float(ma5[kmax]), r,
-                "max of the 5 ms moving average, t* in [2.3, 3.5], at t* = %.2f (measured 0.69)" % ts[kmax])
-
-
 # ---- 5. The three pressure schemes side by side ---------------------------------
 # The same cases with the paper's WC-MPS, the diffusive WC-MPS (--scheme
 # delta-wc-mps: continuity equation + density diffusion, wall pressure
@@ -377,7 +414,7 @@ if "implicit" in only:
     walls = {}
     for scheme in schemes:
         extra = ["--scheme", scheme] + (["--courant", "0.1"] if scheme == "implicit-mps" else [])
-        name = ("mm_n2_2_l0_%.5f" % mm_l0) if scheme == "wc-mps" else "mm_implicit_l0_%.5f" % mm_l0
+        name = ("mm_n2_2_l0_%.5f" % mm_l0) if scheme == "wc-mps" else "mm_%s_l0_%.5f" % (scheme, mm_l0)
         out, r = run("martin_moyce", name, "--n2", 2, "--dx", mm_l0, "--end-time", 0.1 if args.quick else 0.3, *extra)
         ez, eh = mpsval.martin_moyce_errors(mpsval.read_csv(os.path.join(out, "probes.csv")), 2)
         row(side, "%s Martin & Moyce Z error, l0 = a/%d" % (scheme, round(a / mm_l0)), ez, r)
@@ -387,7 +424,7 @@ if "implicit" in only:
     zl0, zend = (0.03, 1.4) if args.quick else (0.01, 1.5)  # P1 windows end at t* = 5 (1.24 s), gauges at 1.3 s
     for scheme in schemes:
         extra = ["--scheme", scheme] + (["--courant", "0.1"] if scheme == "implicit-mps" else [])
-        name = ("zhou_l0_%.3f_c0_default" % zl0) if scheme == "wc-mps" else "zhou_%s_l0_%.3f" % (scheme, zl0)
+        name = "zhou_%s_l0_%.3f" % (scheme, zl0)  # not section 4's run, which goes on to 4 s
         out, r = run("zhou", name, "--dx", zl0, "--end-time", zend, *extra)
         zhou_rows(side, scheme, out, r)
         row(side, "%s steps (Zhou)" % scheme, r["steps"], r)
@@ -401,6 +438,71 @@ if "implicit" in only:
             row(side, "wall time per simulated second, %s / wc-mps, %s" % (
                 scheme, "Martin & Moyce" if case == "mm" else "Zhou"),
                 walls[(case, scheme)] / walls[(case, "wc-mps")], r, "same l0, same machine (shared)")
+
+# ---- 5b. The diffusive WC-MPS: resolution, sensors and sound speed ------------
+# --scheme delta-wc-mps alone: still water at l0 = 0.02, 0.01, 0.005 m (the
+# bed pressure's mean and std over t in [0.5, 1] s, the speed at 1 s); the Zhou
+# case to 2.2 s at l0 = 0.02, 0.015, 0.01 m (and 0.005 m to 1.3 s with
+# --zhou-fine): the gauges before the reflected wave, the reflected wave's
+# arrival and height at H1 and H2, and for each P1 sensor the noise, the mean,
+# the first peak and its time and the second peak; then the sound-speed study
+# of section 4 (l0 = 0.015 m, c0 = 10, 25, 35 m/s, to 2 s) with this scheme.
+# The Zhou runs end at 2.2 s, after the reflected wave has passed both gauges:
+# with this scheme's lower viscosity a splash particle of the run-up jet went
+# over the 2.0 m wall top at t = 2.47 s (l0 = 0.01 m) and the run stopped.
+if "delta" in only:
+    side = "The diffusive WC-MPS: resolution, sensors and sound speed"
+    H, g_h = 0.5, RHO * G * 0.5
+    for hl0 in ((0.02,) if args.quick else (0.02, 0.01, 0.005)):
+        out, r = run("hydrostatic", "hydro_delta-wc-mps_l0_%.3f" % hl0, "--dx", hl0, "--end-time",
+                     0.3 if args.quick else 1.0, "--scheme", "delta-wc-mps")
+        p = mpsval.read_csv(os.path.join(out, "probes.csv"))
+        sel = p["t_s"] >= (0.1 if args.quick else 0.5)
+        row(side, "hydrostatic bed-pressure mean / rho g H - 1, l0 = %g m" % hl0, p["p_bed_Pa"][sel].mean() / g_h - 1, r,
+            "t in [0.5, 1] s (target within 2 %)")
+        row(side, "hydrostatic bed-pressure mean / rho g (H - l0/2) - 1, l0 = %g m" % hl0,
+            p["p_bed_Pa"][sel].mean() / (RHO * G * (H - hl0 / 2)) - 1, r, "t in [0.5, 1] s, the bed row's depth")
+        row(side, "hydrostatic bed-pressure std / rho g H, l0 = %g m" % hl0, p["p_bed_Pa"][sel].std() / g_h, r,
+            "t in [0.5, 1] s (target <= 3 %)")
+        row(side, "hydrostatic mean speed at the end / sqrt(g H), l0 = %g m" % hl0,
+            p["mean_speed_m_s"][-1] / math.sqrt(G * H), r, "at t = 1 s (target <= 0.5 %)")
+    zruns = [(0.03, 1.4)] if args.quick else [(0.02, 2.2), (0.015, 2.2), (0.01, 2.2)] + (
+        [(0.005, 1.3)] if args.zhou_fine else [])
+    zres = {}
+    for zl0, zend in zruns:
+        out, r = run("zhou", "zhou_delta-wc-mps_l0_%.3f_to_%gs" % (zl0, zend), "--dx", zl0, "--end-time", zend,
+                     "--scheme", "delta-wc-mps")
+        zhou_rows(side, "l0 = %g m:" % zl0, out, r)
+        zres[zl0] = (mpsval.read_csv(os.path.join(out, "probes.csv")), r)
+    for c0 in (() if args.quick else (10, 25, 35)):
+        out, r = run("zhou", "zhou_delta-wc-mps_l0_0.015_c0_%g" % c0, "--dx", 0.015, "--end-time", 2.0, "--c0", c0,
+                     "--scheme", "delta-wc-mps")
+        zhou_rows(side, "c0 = %g m/s, l0 = 0.015 m:" % c0, out, r)
+    p1 = mpsval.data("zhou_1999_pressure_P1.csv")
+    fig, axes = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
+    for ax, col, sensor in ((axes[0], "P1_face_Pa", "face sensor, 0.115-0.205 m"),
+                            (axes[1], "P1_point_0.12m_Pa", "point sensor at 0.12 m")):
+        for zl0, (p, r) in zres.items():
+            dt_probe = float(np.median(np.diff(p["t_s"])))
+            ax.plot(p["t_s"] * math.sqrt(G / 0.6), mpsval.moving_average(p[col], round(0.005 / dt_probe)) / (RHO * G * 0.6),
+                    lw=0.8, label="diffusive WC-MPS l0 = %g m (%d particles), 5 ms average" % (zl0, r["particles"]["total"]))
+        ax.plot(p1["tstar"], p1["pstar"], "k.", ms=3, label="Buchner (2002) experiment")
+        ax.set(ylabel="p / (rho g H) [-]", title="Zhou P1, %s" % sensor, xlim=(0, 8))
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    axes[1].set(xlabel="t* = t sqrt(g/H) [-]")
+    save(fig, "delta_zhou_P1_resolution.png")
+    fig, axes = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
+    for ax, gname in zip(axes, ("H1", "H2")):
+        gd = mpsval.data("zhou_1999_gauge_%s.csv" % gname)
+        for zl0, (p, r) in zres.items():
+            ax.plot(p["t_s"], p[gname + "_m"], lw=0.8, label="diffusive WC-MPS l0 = %g m" % zl0)
+        ax.plot(gd["t_s_raw"] - 3.42, gd["h_m"], "k.", ms=3, label="Zhou et al. (1999), t = t_raw - 3.42 s")
+        ax.set(ylabel="water height [m]", title="Gauge %s" % gname, xlim=(0, 2.2))
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    axes[1].set(xlabel="t [s]")
+    save(fig, "delta_zhou_gauges.png")
 
 # ---- 6. Single precision beside double ------------------------------------------
 # WC-MPS as model<2, float> (--precision float) on the cases of section 5:

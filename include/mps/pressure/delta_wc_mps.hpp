@@ -27,7 +27,7 @@
 // the Zhou wall at c0 = 34 m/s), and random particle motion likewise
 // leaves pressure noise. Measured on the Zhou sensor P1 (face sensor, noise
 // as the validation report defines it, t* in [3.2, 5]): 0.076 against 0.23
-// rho g H at l0 = 0.015 m, 0.056 against 0.19 at l0 = 0.01 m.
+// rho g H at l0 = 0.015 m, 0.056 against 0.19 at l0 = 0.01 m (both delta = 0.1).
 //
 // where p_j = EOS(n_j / n0) is the pressure of the evolved number density
 // (unclamped), kappa = n0 / (rho0 c0^2) converts a pressure difference into a
@@ -37,6 +37,15 @@
 // Laplacian (Koshizuka & Oka 1996, eq. 10) of the non-hydrostatic pressure,
 // so D_i ~ delta h c0 lap(n - n_hydrostatic), the delta-SPH term's continuum
 // limit.
+//
+// delta = 0.5, above the 0.1 usual in delta-SPH: the diffusion is what damps
+// the pressure noise left at the wall (50-400 Hz at l0 = 0.01 m; at 0.005 m
+// mostly 25-100 Hz, which it damps less, so the noise falls little:
+// 0.028 rho g H). Measured with the exact rate at l0 = 0.01 m (Zhou P1 face noise,
+// Martin & Moyce n^2 = 2 at a/40 Z / H error, still-water bed-pressure std):
+// delta = 0.1: 0.056, 10.5 % / 1.4 %, 0.9 % rho g H; 0.3: 0.035, 10.2 % /
+// 1.3 %, 0.5 %; 0.5: 0.031, 10.3 % / 1.5 %, 0.3 %; 0.7: 0.029, 10.1 % /
+// 3.8 % (the collapsing column's height diffused), 0.3 %.
 //
 // Properties (tested):
 //  - On water at rest in the hydrostatic state p_j - p_i = rho0 g.(x_j - x_i)
@@ -117,7 +126,7 @@ struct DeltaWcMps {
   static constexpr double recommended_shifting = 0.01;
 
   struct parameters {
-    double delta = 0.1;                   ///< diffusion coefficient delta [-]
+    double delta = 0.5;                   ///< diffusion coefficient delta [-]
     bool hydrostatic_correction = true;   ///< take the hydrostatic part out of the diffused pressure
     bool keep_negative_pressure = false;  ///< false: fluid p < 0 is set to 0
     bool surface_test = true;             ///< beta-test surface particles get p = 0 and n = n0
