@@ -336,7 +336,7 @@ if "zhou" in only:
         # impact peak, t* in [2, 4.5], and the second peak, t* in [5, 6.5].
         dt = float(np.median(np.diff(tsim)))
         w = max(1, int(round(0.02 / dt)))
-        smooth = np.convolve(p["P1_Pa"], np.ones(w) / w, mode="same")
+        smooth = mpsval.moving_average(p["P1_Pa"], w)
         pss = smooth / (RHO * G * H)
         for label, lo, hi in (("impact", 2.0, 4.5), ("second", 5.0, 6.5)):
             sel_s, sel_e = (ts >= lo) & (ts <= hi), (p1["tstar"] >= lo) & (p1["tstar"] <= hi)
