@@ -100,6 +100,22 @@ def save(fig, name):
     plt.close(fig)
 
 
+def hydrostatic_rows(side, label, out, r, l0, H=0.5):
+    """Still water (hydrostatic example, depth H): the bed pressure's mean
+    against rho g H and against the bed row's depth H - l0/2, its std, over
+    t in [0.5, 1] s ([0.1, 0.3] s with --quick), and the mean speed at the end."""
+    p = mpsval.read_csv(os.path.join(out, "probes.csv"))
+    pb, g_h = p["p_bed_Pa"][p["t_s"] >= (0.1 if args.quick else 0.5)], RHO * G * H
+    row(side, "%shydrostatic bed-pressure mean / rho g H - 1, l0 = %g m" % (label, l0), pb.mean() / g_h - 1, r,
+        "t in [0.5, 1] s (target within 2 %)")
+    row(side, "%shydrostatic bed-pressure mean / rho g (H - l0/2) - 1, l0 = %g m" % (label, l0),
+        pb.mean() / (RHO * G * (H - l0 / 2)) - 1, r, "t in [0.5, 1] s, the bed row's depth")
+    row(side, "%shydrostatic bed-pressure std / rho g H, l0 = %g m" % (label, l0), pb.std() / g_h, r,
+        "t in [0.5, 1] s (target <= 3 %)")
+    row(side, "%shydrostatic mean speed at the end / sqrt(g H), l0 = %g m" % (label, l0),
+        p["mean_speed_m_s"][-1] / math.sqrt(G * H), r, "at t = 1 s (target <= 0.5 %)")
+
+
 def reflected_wave_rows(side, label, p, r):
     """Arrival time and height of the wave reflected from the downstream wall
     at H1 and H2 against the experiment (mpsval.zhou_reflected_wave; the
@@ -386,7 +402,6 @@ if "zhou" in only:
 # the Zhou gauges before the reflected wave and the P1 noise; steps, CG
 # iterations and the wall time per simulated second of each against WC-MPS.
 if "implicit" in only:
-    H, g_h = 0.5, RHO * G * 0.5
     side = "The three pressure schemes side by side"
     schemes = ("wc-mps", "delta-wc-mps", "implicit-mps")
     for hl0 in ((0.02,) if args.quick else (0.02, 0.01)):
@@ -394,17 +409,7 @@ if "implicit" in only:
         extra = ["--scheme", scheme] + (["--courant", "0.1"] if scheme == "implicit-mps" else [])
         out, r = run("hydrostatic", "hydro_%s_l0_%.3f" % (scheme, hl0), "--dx", hl0, "--end-time",
                      0.3 if args.quick else 1.0, *extra)
-        p = mpsval.read_csv(os.path.join(out, "probes.csv"))
-        sel = p["t_s"] >= (0.1 if args.quick else 0.5)
-        ref = RHO * G * (H - hl0 / 2)  # the bed row's depth
-        row(side, "%s hydrostatic bed-pressure mean / rho g H - 1, l0 = %g m" % (scheme, hl0),
-            p["p_bed_Pa"][sel].mean() / g_h - 1, r, "t in [0.5, 1] s (target within 2 %)")
-        row(side, "%s hydrostatic bed-pressure mean / rho g (H - l0/2) - 1, l0 = %g m" % (scheme, hl0),
-            p["p_bed_Pa"][sel].mean() / ref - 1, r, "t in [0.5, 1] s")
-        row(side, "%s hydrostatic bed-pressure std / rho g H, l0 = %g m" % (scheme, hl0), p["p_bed_Pa"][sel].std() / g_h,
-            r, "t in [0.5, 1] s (target <= 3 %)")
-        row(side, "%s hydrostatic mean speed at the end / sqrt(g H), l0 = %g m" % (scheme, hl0),
-            p["mean_speed_m_s"][-1] / math.sqrt(G * H), r, "at t = 1 s (target <= 0.5 %)")
+        hydrostatic_rows(side, scheme + " ", out, r, hl0)
         row(side, "%s steps (hydrostatic, l0 = %g m)" % (scheme, hl0), r["steps"], r)
         if "pressure_solver" in r:
             row(side, "%s CG iterations per step, mean (hydrostatic)" % scheme,
@@ -452,20 +457,10 @@ if "implicit" in only:
 # over the 2.0 m wall top at t = 2.47 s (l0 = 0.01 m) and the run stopped.
 if "delta" in only:
     side = "The diffusive WC-MPS: resolution, sensors and sound speed"
-    H, g_h = 0.5, RHO * G * 0.5
     for hl0 in ((0.02,) if args.quick else (0.02, 0.01, 0.005)):
         out, r = run("hydrostatic", "hydro_delta-wc-mps_l0_%.3f" % hl0, "--dx", hl0, "--end-time",
                      0.3 if args.quick else 1.0, "--scheme", "delta-wc-mps")
-        p = mpsval.read_csv(os.path.join(out, "probes.csv"))
-        sel = p["t_s"] >= (0.1 if args.quick else 0.5)
-        row(side, "hydrostatic bed-pressure mean / rho g H - 1, l0 = %g m" % hl0, p["p_bed_Pa"][sel].mean() / g_h - 1, r,
-            "t in [0.5, 1] s (target within 2 %)")
-        row(side, "hydrostatic bed-pressure mean / rho g (H - l0/2) - 1, l0 = %g m" % hl0,
-            p["p_bed_Pa"][sel].mean() / (RHO * G * (H - hl0 / 2)) - 1, r, "t in [0.5, 1] s, the bed row's depth")
-        row(side, "hydrostatic bed-pressure std / rho g H, l0 = %g m" % hl0, p["p_bed_Pa"][sel].std() / g_h, r,
-            "t in [0.5, 1] s (target <= 3 %)")
-        row(side, "hydrostatic mean speed at the end / sqrt(g H), l0 = %g m" % hl0,
-            p["mean_speed_m_s"][-1] / math.sqrt(G * H), r, "at t = 1 s (target <= 0.5 %)")
+        hydrostatic_rows(side, "", out, r, hl0)
     zruns = [(0.03, 1.4)] if args.quick else [(0.02, 2.2), (0.015, 2.2), (0.01, 2.2)] + (
         [(0.005, 1.3)] if args.zhou_fine else [])
     zres = {}
