@@ -226,6 +226,7 @@ PYBIND11_MODULE(mps, m) {
                 d["mean_iterations_per_step"] = ps.mean_iterations();
                 d["max_iterations_per_step"] = ps.max_iterations_used();
                 d["last_relative_residual"] = ps.last_residual();
+                d["compressibility_1_Pa"] = ps.compressibility();
               }
               return 0;
             });

@@ -9,6 +9,7 @@
 #include <Eigen/IterativeLinearSolvers>
 
 #include <cmath>
+#include <limits>
 
 #include "mps/mps.hpp"
 
@@ -90,16 +91,22 @@ TEST_CASE("PPE solve: a Poisson problem with a known solution is solved to the s
   CHECK((x - exact).norm() / exact.norm() < 1e-5);
 }
 
-TEST_CASE("semi-implicit MPS: still water holds the hydrostatic pressure from the first step", "[pressure][implicit]") {
+TEST_CASE("semi-implicit MPS: still water holds the hydrostatic pressure", "[pressure][implicit]") {
   // 1 m x 0.5 m at l0 = 0.02 m, C = 0.1. Targets: bed-row pressure over
   // t in [0.5, 1] s within 2 % of rho g (H - l0/2) (the row's depth), its
-  // standard deviation within 3 % of rho g H.
+  // standard deviation within 3 % of rho g H. Nearly incompressible
+  // (alpha = 1e-9 1/Pa) the first step is hydrostatic already; with the
+  // default alpha = 1 / (rho0 c0^2) the fluid must first compress by about
+  // alpha p / gamma (1 % at the bed) to hold the pressure, and the start
+  // overshoots (to about 1.3 rho g H in the first 0.05 s) before it settles.
+  const bool incompressible = GENERATE(true, false);
   const double H = 0.5, l0 = 0.02, rho_g = 1000 * 9.81;
   const mps::geometry::DamBreak<double> tank{.tank_length = 1.0, .tank_height = 0.6, .column_length = 1.0,
                                              .column_height = H};
   mps::Parameters<Model> p;
   p.spacing = l0;
   p.integrator.courant = 0.1;
+  if (incompressible) p.pressure.compressibility = 1e-9;
   auto particles = tank.prepare(p);
   mps::Solver<Model> sim(std::move(particles), p);
   double sum = 0, sum2 = 0, first = 0;
@@ -122,12 +129,12 @@ TEST_CASE("semi-implicit MPS: still water holds the hydrostatic pressure from th
   });
   sim.run_until(1.0);
   const double mean = sum / double(n), std = std::sqrt(std::max(0.0, sum2 / double(n) - mean * mean));
-  INFO("bed pressure mean " << mean << " Pa, std " << std << " Pa, first step " << first << " Pa; rho g (H - l0/2) = "
+  INFO((incompressible ? "alpha = 1e-9 1/Pa: " : "default alpha: ") << "bed pressure mean " << mean << " Pa, std " << std << " Pa, first step " << first << " Pa; rho g (H - l0/2) = "
                             << rho_g * (H - l0 / 2) << " Pa; " << sim.steps() << " steps, "
                             << sim.state().pressure.mean_iterations() << " CG iterations per step");
   CHECK(std::abs(mean - rho_g * (H - l0 / 2)) < 0.02 * rho_g * H);
   CHECK(std < 0.03 * rho_g * H);
-  CHECK(std::abs(first - rho_g * (H - l0 / 2)) < 0.05 * rho_g * H);  // no ringing start: hydrostatic at once
+  if (incompressible) CHECK(std::abs(first - rho_g * (H - l0 / 2)) < 0.05 * rho_g * H);  // hydrostatic at once
   CHECK(sim.steps() < 300);  // the flow-speed step: ~100 x fewer steps than WC-MPS's sound-speed step
   CHECK(sim.particles().count(mps::Kind::Fluid) == sim.initial_fluid_count());
 }
@@ -138,4 +145,18 @@ TEST_CASE("semi-implicit MPS: a solve that cannot converge stops the run, naming
   CHECK_THROWS_WITH(sim.step(), Catch::Contains("pressure Poisson equation not solved at step 0") &&
                                     Catch::Contains("1 conjugate-gradient iterations (cap 1)") &&
                                     Catch::Contains("relative residual"));
+}
+
+TEST_CASE("semi-implicit MPS: the compressibility is the equation of state's unless given", "[pressure][implicit]") {
+  // Unset (NaN), alpha = 1 / (rho0 c0^2) with the c0 the case chose; a given
+  // value is used as it is, and a value outside [0, 1e-3] 1/Pa is refused.
+  const auto sim = still_tank(0.02, std::numeric_limits<double>::quiet_NaN());
+  const double rho0 = sim.parameters().eos.density, c0 = sim.parameters().eos.sound_speed;
+  REQUIRE(std::isfinite(c0));
+  CHECK(sim.state().pressure.compressibility() == Approx(1 / (rho0 * c0 * c0)).epsilon(1e-14));
+  CHECK(still_tank(0.02, 2.5e-7).state().pressure.compressibility() == 2.5e-7);
+  CHECK(std::isnan(mps::Parameters<Model>{}.pressure.compressibility));
+  mps::pressure::SemiImplicitParameters bad;
+  bad.compressibility = -1e-9;
+  CHECK_THROWS_WITH(mps::pressure::SemiImplicit(bad), Catch::Contains("artificial compressibility (alpha) [1/Pa] = -1e-09"));
 }

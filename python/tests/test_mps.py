@@ -1,6 +1,7 @@
 """The Python module: geometry and parameters, a run with every(), NumPy
 views of the particle fields, library errors as Python exceptions, Ctrl-C,
 and the library's own frame and checkpoint writers."""
+import math
 import os
 import signal
 
@@ -44,11 +45,14 @@ def test_the_semi_implicit_scheme_from_python():
     p = mps.Parameters("implicit-mps")
     p.spacing = A / 8
     p["integrator.courant"] = 0.1
+    p["eos.sound_speed_m_s"] = 20.0
+    assert math.isnan(p["pressure.compressibility_1_Pa"])  # unset: the equation of state's, 1 / (rho0 c0^2)
     sim = mps.Solver(dam, p)
     assert sim.components["pressure"].startswith("semi-implicit MPS")
     sim.run_until(0.05)
     stats = sim.pressure_solver
     assert stats["mean_iterations_per_step"] > 1 and stats["last_relative_residual"] <= p["pressure.tolerance"]
+    assert stats["compressibility_1_Pa"] == pytest.approx(1 / (1000.0 * 20.0**2), rel=1e-12)
     assert mps.surge_front(sim) > A * 1.1
     assert sim.steps < 200
 

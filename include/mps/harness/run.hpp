@@ -290,8 +290,11 @@ class Run {
         for_each_field(part, [&](const Spec& s, const auto& v) {
           const std::string unset = std::string(s.flag) + "=\"\"";
           const auto at = text.find("\n" + unset + "\n");
-          if (!s.flag.empty() && at != std::string::npos)
-            text.replace(at + 1, unset.size(), std::string(s.flag) + "=" + exact(v));
+          if (s.flag.empty() || at == std::string::npos) return;
+          if (const std::string value = exact(v); value.empty())
+            text.erase(at + 1, unset.size() + 1);  // resolved by a component (NaN here): its default again
+          else
+            text.replace(at + 1, unset.size(), std::string(s.flag) + "=" + value);
         });
       });
       io::AtomicFile cfg(o_.out / "config.toml");
@@ -349,7 +352,8 @@ class Run {
                                      .set("max_iterations_per_step", ps.max_iterations_used())
                                      .set("last_iterations", ps.last_iterations())
                                      .set("last_relative_residual", ps.last_residual())
-                                     .set("last_unknowns", ps.last_unknowns()));
+                                     .set("last_unknowns", ps.last_unknowns())
+                                     .set("compressibility_1_Pa", ps.compressibility()));
     }
     for (auto& t : tables_) t->close();
     const std::size_t fluid_now = sim_.particles().count(Kind::Fluid);

@@ -3,8 +3,7 @@
 // Poisson equation (PPE) at the predicted positions, solved each step. With
 // the mixed source term of Tanaka & Masunaga (2010, J. Comput. Phys.
 // 229:4279), which blends the velocity divergence with the number-density
-// deviation, and a small artificial compressibility (Ikeda et al. 2001) that
-// keeps the matrix definite:
+// deviation, and the artificial compressibility of Ikeda et al. (2001):
 //
 //   <lap p>_i - (rho0 alpha / dt^2) p_i
 //       = (1 - gamma) (rho0 / dt) <div u*>_i - gamma (rho0 / dt^2) (n*_i - n0) / n0
@@ -25,10 +24,32 @@
 // reach the tolerance within the iteration cap stops the run, naming the
 // step, the time, the iterations and the residual.
 //
-// gamma = 0.5 by default: in still water (1 m x 0.5 m, l0 = 0.02 m, C = 0.1)
-// the bed pressure's standard deviation over t in [0.5, 1] s is 0.7 % of its
-// mean with 0.5 and 6 % with 0.01 (the small values of Tanaka & Masunaga);
-// C = 0.1 halves the noise of C = 0.2 again.
+// alpha: by default the compressibility of the model's equation of state,
+// alpha = 1 / (rho0 c0^2), with the case's artificial sound speed (c0 = 10
+// u_max, Mach <= 0.1): the fluid is as compressible as in WC-MPS, but the
+// pressure is implicit in it, so the step is not bound by c0. In the
+// Zhou et al. (1999) case at l0 = 0.01 m (C = 0.1) the P1 face sensor's noise
+// (RMS of the raw signal minus its 20 ms average, t* in [3.2, 5]) is
+// 0.37 rho g H with alpha = 1e-9 1/Pa (nearly incompressible), 0.11 with
+// 1e-7, 0.072 with 1e-6 (c0 = 32 m/s; Zhou's c0 is 34 m/s) and 0.037 with
+// 1e-5, its mean 0.33-0.36 in every run; the conjugate gradient needs 177
+// iterations per step at 1e-9 and 13 at 1e-6; with the default (8.5e-7 1/Pa
+// there) 0.096 and 13. A nearly incompressible fluid turns the particle-scale
+// error of the number density into pressure spikes. The price: still water
+// must compress by about alpha p / gamma (1 % at a 0.5 m depth) to carry its
+// weight, so a tank at rest overshoots to ~1.3 rho g H in its first 0.05 s
+// before it settles (at 1e-9 the first step is hydrostatic). Tried in the
+// Zhou case and left off: the divergence replaced by the exact rate of the
+// number density, -(1/n0) dn/dt (Khayyer & Gotoh 2009's higher-order
+// source), noise 0.083 but the Martin & Moyce (n^2 = 2, a/40) front error
+// 9.4 % against 8.8 %; particle shifting A = 0.01, noise 0.050 and 9.6 %.
+//
+// gamma = 0.5 by default: in still water (1 m x 0.5 m, l0 = 0.02 m, C = 0.1,
+// alpha = 1e-9 1/Pa) the bed pressure's standard deviation over t in [0.5, 1]
+// s is 0.7 % of its mean with 0.5 and 6 % with 0.01 (the small values of
+// Tanaka & Masunaga); C = 0.1 halves the noise of C = 0.2 again. In the Zhou
+// case (alpha = 1e-6) gamma = 0.1 / 0.5 / 0.9 give a P1 noise of 0.077 /
+// 0.072 / 0.104.
 //
 // Negative pressures (tension) are set to 0 after the solve unless
 // keep_negative_pressure, as in WC-MPS; the correction uses the minimum-form
@@ -40,6 +61,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string_view>
 #include <utility>
@@ -60,7 +82,9 @@ namespace mps::pressure {
 
 struct SemiImplicitParameters {
   double relaxation = 0.5;        ///< gamma of the mixed source term [-], in [0, 1]
-  double compressibility = 1e-9;  ///< alpha [1/Pa]: artificial compressibility
+  /// alpha [1/Pa]: artificial compressibility; unset (NaN): 1 / (rho0 c0^2)
+  /// of the model's equation of state
+  double compressibility = std::numeric_limits<double>::quiet_NaN();
   double tolerance = 1e-8;        ///< relative residual |A p - b| / |b| the solve must reach
   int max_iterations = 2000;      ///< conjugate-gradient iteration cap
   bool keep_negative_pressure = false;
@@ -72,7 +96,8 @@ struct SemiImplicitParameters {
            .hi = 1},
       relaxation);
     v(Spec{.key = "compressibility_1_Pa", .flag = "compressibility", .label = "artificial compressibility (alpha)",
-           .unit = "1/Pa", .lo = 0, .hi = 1e-3},
+           .unit = "1/Pa", .note = "default: 1 / (rho0 c0^2), the equation of state's compressibility", .lo = 0,
+           .hi = 1e-3, .may_be_unset = true},
       compressibility);
     v(Spec{.key = "tolerance", .flag = "tolerance", .label = "PPE solver relative tolerance", .lo = 0, .hi = 1,
            .lo_open = true, .hi_open = true},
@@ -102,8 +127,12 @@ class SemiImplicit {
     return 0;
   }
 
+  /// Resolves the compressibility: the parameter, or 1 / (rho0 c0^2).
   template <class St>
-  void initialize(St&) {}
+  void initialize(St& s) {
+    const double rho0 = double(s.eos.density()), c0 = double(s.eos.sound_speed());
+    alpha_ = std::isnan(prm.compressibility) ? 1 / (rho0 * c0 * c0) : prm.compressibility;
+  }
 
   template <class St>
   void update(St& s, typename St::S dt) {
@@ -152,7 +181,7 @@ class SemiImplicit {
     const auto poisson = boundary::participants<B, Use::pressure_poisson>(kind);
     const auto coupled = [&](std::size_t j) { return unknown_[j] >= 0 && active_[std::size_t(unknown_[j])]; };
     const double half_lap = double(s.reference.lambda * n0) / double(2 * D);
-    const double diag_extra = half_lap * double(rho) * prm.compressibility / double(dt * dt);
+    const double diag_extra = half_lap * double(rho) * alpha_ / double(dt * dt);
     const double gamma = prm.relaxation;
     count_.assign(static_cast<std::size_t>(m) + 1, 0);
     operators::for_each_target(static_cast<std::size_t>(m), operators::All{}, [&](std::size_t k) {
@@ -234,6 +263,8 @@ class SemiImplicit {
   [[nodiscard]] long last_iterations() const noexcept { return last_iterations_; }
   [[nodiscard]] double last_residual() const noexcept { return last_residual_; }
   [[nodiscard]] long last_unknowns() const noexcept { return last_unknowns_; }
+  /// The compressibility alpha [1/Pa] the solves use (set by initialize()).
+  [[nodiscard]] double compressibility() const noexcept { return alpha_; }
   /// The matrix of the last step (one row per fluid or wall particle, in
   /// particle order; identity rows for those held at p = 0), for tests.
   [[nodiscard]] const Eigen::SparseMatrix<double, Eigen::RowMajor, int>& matrix() const noexcept { return A_; }
@@ -254,6 +285,7 @@ class SemiImplicit {
       cg_;
   long solves_ = 0, total_iterations_ = 0, max_iterations_seen_ = 0, last_iterations_ = 0, last_unknowns_ = 0;
   double last_residual_ = 0;
+  double alpha_ = 0;
 };
 
 }  // namespace mps::pressure
