@@ -290,11 +290,8 @@ class Run {
         for_each_field(part, [&](const Spec& s, const auto& v) {
           const std::string unset = std::string(s.flag) + "=\"\"";
           const auto at = text.find("\n" + unset + "\n");
-          if (s.flag.empty() || at == std::string::npos) return;
-          if (const std::string value = exact(v); value.empty())
-            text.erase(at + 1, unset.size() + 1);  // resolved by a component (NaN here): its default again
-          else
-            text.replace(at + 1, unset.size(), std::string(s.flag) + "=" + value);
+          if (!s.flag.empty() && at != std::string::npos)
+            text.replace(at + 1, unset.size(), std::string(s.flag) + "=" + exact(v));
         });
       });
       io::AtomicFile cfg(o_.out / "config.toml");
