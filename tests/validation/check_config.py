@@ -25,9 +25,14 @@ base = ["--dx", "0.02", "--end-time", "0.05", "--threads", "1"]
 r = run("--out", p("first"), *base)
 assert r.returncode == 0, r.stderr
 cfg = open(p("first", "config.toml")).read()
-for key in ("dx=0.02", "end-time=0.05", "beta=0.97", "c0="):
+for key in ("dx=0.02", "end-time=0.05", "beta=0.97"):
     if key not in cfg:
         failures.append("config.toml lacks %r" % key)
+# c0, not given, is the case's (10 x its expected maximum speed): config.toml
+# records the value the run used, not a comment.
+c0 = [line for line in cfg.splitlines() if line.startswith("c0=")]
+if len(c0) != 1 or not float(c0[0][3:]) > 0:
+    failures.append("config.toml does not record the c0 used: %r" % c0)
 r = run("--config", p("first", "config.toml"), "--out", p("again"))
 if r.returncode != 0:
     failures.append("--config OUT/config.toml: exit %d: %s" % (r.returncode, r.stderr[-300:]))

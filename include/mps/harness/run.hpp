@@ -288,7 +288,12 @@ class Run {
       std::string text = detail::effective_config();
       sim_.parameters().for_each_part([&](std::string_view, std::string_view, const auto& part) {
         for_each_field(part, [&](const Spec& s, const auto& v) {
-          const std::string unset = std::string(s.flag) + "=\"\"";
+          // detail::config_text wrote the options not given as comments; one
+          // still unset after the case (NaN: a component resolves it, e.g. the
+          // semi-implicit compressibility from c0) stays a comment.
+          if constexpr (std::is_floating_point_v<std::decay_t<decltype(v)>>)
+            if (std::isnan(v)) return;
+          const std::string unset = "# " + std::string(s.flag) + "= (not given)";
           const auto at = text.find("\n" + unset + "\n");
           if (!s.flag.empty() && at != std::string::npos)
             text.replace(at + 1, unset.size(), std::string(s.flag) + "=" + exact(v));
