@@ -9,6 +9,7 @@
 #include <Eigen/IterativeLinearSolvers>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include "mps/mps.hpp"
@@ -159,4 +160,63 @@ TEST_CASE("semi-implicit MPS: the compressibility is the equation of state's unl
   mps::pressure::SemiImplicitParameters bad;
   bad.compressibility = -1e-9;
   CHECK_THROWS_WITH(mps::pressure::SemiImplicit(bad), Catch::Contains("artificial compressibility (alpha) [1/Pa] = -1e-09"));
+}
+
+TEST_CASE("semi-implicit MPS: the density diffusion is zero for hydrostatic pressure, conserves, restarts exactly",
+          "[pressure][implicit]") {
+  // The pair term [p_j - p_i - rho0 g.r_ij] w_ij vanishes for p = rho0 g (H - y)
+  // and is antisymmetric, so the rates of the fluid rows sum to zero; the
+  // offset dn it builds up is state, saved and restored by a checkpoint.
+  auto sim = still_tank(0.02, std::numeric_limits<double>::quiet_NaN());
+  auto prm = sim.parameters();
+  prm.pressure.diffusion = 0.6;
+  prm.integrator.shifting = 0.01;
+  const mps::geometry::DamBreak<double> tank{.tank_length = 0.4, .tank_height = 0.36, .column_length = 0.4,
+                                             .column_height = 0.3};
+  auto make = [&] { return mps::Solver<Model>(tank.prepare(prm), prm); };
+  auto a = make();
+  a.step();
+  const auto& scheme = a.state().pressure;
+  const auto& P = a.particles();
+  const auto& rows = scheme.rows();
+  const double rho_g = 1000 * 9.81, H = 0.3;
+  Eigen::VectorXd hydro(Eigen::Index(rows.size())), wavy(hydro.size());
+  int fluid_rows = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const double y = P.x(1, rows[k]), x = P.x(0, rows[k]);
+    hydro[Eigen::Index(k)] = rho_g * (H - y);
+    wavy[Eigen::Index(k)] = rho_g * (H - y) * (1 + 0.1 * std::sin(40 * x) * std::cos(30 * y));
+    fluid_rows += P.kind[std::size_t(rows[k])] == mps::Kind::Fluid && scheme.row_is_unknown(k);
+  }
+  std::vector<double> r_hydro, r_wavy;
+  scheme.diffusion_rates(a.state(), hydro, r_hydro);
+  scheme.diffusion_rates(a.state(), wavy, r_wavy);
+  double max_hydro = 0, max_wavy = 0, sum = 0, sum_abs = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    max_hydro = std::max(max_hydro, std::abs(r_hydro[k]));
+    max_wavy = std::max(max_wavy, std::abs(r_wavy[k]));
+    sum += r_wavy[k];
+    sum_abs += std::abs(r_wavy[k]);
+  }
+  INFO(fluid_rows << " fluid unknowns; max rate, hydrostatic " << max_hydro << " 1/s, perturbed " << max_wavy
+                  << " 1/s; sum " << sum << " of " << sum_abs);
+  REQUIRE(fluid_rows > 100);
+  REQUIRE(max_wavy > 0);
+  CHECK(max_hydro < 1e-12 * max_wavy);
+  CHECK(std::abs(sum) < 1e-12 * sum_abs);
+
+  const auto dir = std::filesystem::temp_directory_path() / "mps_test_implicit_diffusion";
+  std::filesystem::create_directories(dir);
+  a.run_until(0.05);
+  a.save_checkpoint(dir / "a.mpsc");
+  a.run_until(0.1);
+  CHECK(a.state().dn.cwiseAbs().maxCoeff() > 0);  // the offset is there, so the restart must carry it
+  auto b = make();
+  b.restore(dir / "a.mpsc");
+  b.run_until(0.1);
+  CHECK(b.steps() == a.steps());
+  CHECK((b.particles().x.array() == a.particles().x.array()).all());
+  CHECK((b.particles().p.array() == a.particles().p.array()).all());
+  CHECK((b.state().dn.array() == a.state().dn.array()).all());
+  std::filesystem::remove_all(dir);
 }

@@ -49,6 +49,7 @@ struct State {
         moving_walls(std::move(walls)) {
     const auto n = static_cast<Eigen::Index>(particles.size());
     nu_t = ScalarField<S>::Zero(n);
+    dn = ScalarField<S>::Zero(n);
     work = VecField<D, S>::Zero(D, n);
   }
 
@@ -65,6 +66,9 @@ struct State {
   std::vector<mps::boundary::MovingWall<D, S>> moving_walls;
 
   ScalarField<S> nu_t;  ///< eddy viscosity [m^2/s]
+  /// Number-density offset a pressure scheme carries from step to step (the
+  /// semi-implicit scheme's density diffusion; zero for the others) [-]
+  ScalarField<S> dn;
   VecField<D, S> work;  ///< per-particle vector workspace (accelerations, corrections)
   /// Per-thread workspace of the integrator: (i, j) index pairs, flattened.
   std::vector<std::vector<Index>> close_pairs;
@@ -91,12 +95,14 @@ struct State {
   }
 
   /// Applies one permutation (new i = old order[i]) to the particles and to
-  /// every per-particle field that outlives a step (nu_t).
+  /// every per-particle field that outlives a step (nu_t, dn).
   void permute(const std::vector<Index>& order) {
     particles.permute(order);
-    nu_scratch_.resize(nu_t.size());
-    for (std::size_t i = 0; i < order.size(); ++i) nu_scratch_[static_cast<Eigen::Index>(i)] = nu_t[order[i]];
-    nu_t.swap(nu_scratch_);
+    for (ScalarField<S>* f : {&nu_t, &dn}) {
+      nu_scratch_.resize(f->size());
+      for (std::size_t i = 0; i < order.size(); ++i) nu_scratch_[static_cast<Eigen::Index>(i)] = (*f)[order[i]];
+      f->swap(nu_scratch_);
+    }
   }
 
   /// "step N, t = T s, particle id I (kind)" for messages.

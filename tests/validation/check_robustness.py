@@ -75,8 +75,10 @@ for name, data, words in (("truncated", good[: len(good) // 2], "truncated"),
         failures.append("%s checkpoint: message lacks %r: %s" % (name, words, r.stderr.strip()[-200:]))
     else:
         print("refused %s checkpoint: %s" % (name, r.stderr.strip().splitlines()[-1]))
-# A version 2 checkpoint (before the wall-clock seconds were recorded) is
-# still read: the same state, its wall time from t = 0 unknown (null).
+# Checkpoints of versions 2 (before the wall-clock seconds were recorded) and
+# 3 (before the pressure scheme's number-density offset dn, zero for this
+# WC-MPS run) are still read: the same state; from version 2 the wall time
+# from t = 0 is unknown (null).
 def fnv1a(d):
     h = 1469598103934665603
     for b in d:
@@ -84,26 +86,37 @@ def fnv1a(d):
     return h
 
 
-v2 = bytearray(good[:mpsval.CHECKPOINT_WALL_TIME.start] + good[mpsval.CHECKPOINT_WALL_TIME.stop:-8])
-v2[7:8] = b"2"
-v2[8:12] = (2).to_bytes(4, "little")
-v2[12:20] = (len(v2) + 8).to_bytes(8, "little")
-v2 += fnv1a(bytes(v2)).to_bytes(8, "little")
-shutil.copytree(os.path.join(work, "first"), os.path.join(work, "from_v2"))
-open(os.path.join(work, "from_v2", "checkpoint.mpsc"), "wb").write(bytes(v2))
-r = run("from_v2", "--end-time", "0.4", "--checkpoint-every", "0.2", "--vtu-every", "0.1",
-        "--restart", os.path.join(work, "from_v2", "checkpoint.mpsc"))
-rec = json.load(open(os.path.join(work, "from_v2", "run.json")))
-if rec["wall_time_total_s"] is not None:
-    failures.append("restart from version 2: wall_time_total_s %r, expected null" % rec["wall_time_total_s"])
-same("straight/probes.csv", "from_v2/probes.csv", "probes after a restart from version 2")
+def older(data, version):
+    """The current (version 4) checkpoint `data` written as `version` (2 or 3)."""
+    dim, size, n = (int.from_bytes(data[a:b], "little") for a, b in ((20, 24), (24, 28), (28, 36)))
+    dn_end = len(data) - 8 - dim * n * size - 8 * n - 2 * n  # dn precedes kind, motion, id, x at build
+    body = data[:dn_end - n * size] + data[dn_end:-8]
+    if version == 2:
+        body = body[:mpsval.CHECKPOINT_WALL_TIME.start] + body[mpsval.CHECKPOINT_WALL_TIME.stop:]
+    old = bytearray(body)
+    old[7:8] = str(version).encode()
+    old[8:12] = version.to_bytes(4, "little")
+    old[12:20] = (len(old) + 8).to_bytes(8, "little")
+    return bytes(old + fnv1a(bytes(old)).to_bytes(8, "little"))
+
+
+for version in (2, 3):
+    name = "from_v%d" % version
+    shutil.copytree(os.path.join(work, "first"), os.path.join(work, name))
+    open(os.path.join(work, name, "checkpoint.mpsc"), "wb").write(older(good, version))
+    r = run(name, "--end-time", "0.4", "--checkpoint-every", "0.2", "--vtu-every", "0.1",
+            "--restart", os.path.join(work, name, "checkpoint.mpsc"))
+    rec = json.load(open(os.path.join(work, name, "run.json")))
+    if (rec["wall_time_total_s"] is None) != (version == 2):
+        failures.append("restart from version %d: wall_time_total_s %r" % (version, rec["wall_time_total_s"]))
+    same("straight/probes.csv", name + "/probes.csv", "probes after a restart from version %d" % version)
 rec = json.load(open(os.path.join(work, "resumed", "run.json")))
 first = json.load(open(os.path.join(work, "first", "run.json")))
 if not rec["wall_time_total_s"] > rec["wall_time_s"] or abs(
         rec["wall_time_total_s"] - rec["wall_time_s"] - first["wall_time_total_s"]) > 1e-6 * rec["wall_time_total_s"]:
     failures.append("resumed run: wall_time_total_s %r is not its wall_time_s %r plus the first segment's %r" % (
         rec["wall_time_total_s"], rec["wall_time_s"], first["wall_time_total_s"]))
-print("restart from a version 2 checkpoint: same probes; wall time from t = 0: %s (v2), %.3f s (v3)" % (
+print("restart from version 2 and 3 checkpoints: same probes; wall time from t = 0: %s (v2), %.3f s (v4)" % (
     json.load(open(os.path.join(work, "from_v2", "run.json")))["wall_time_total_s"], rec["wall_time_total_s"]))
 r = run("bad_end", "--end-time", "0.1", "--restart", os.path.join(work, "first", "checkpoint.mpsc"), expect=2)
 if "is not after the restart time" not in r.stderr:

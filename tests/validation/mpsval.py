@@ -42,7 +42,7 @@ def martin_moyce_errors(probes, n2):
     return ez, eh
 
 
-# Bytes [84, 92) of a checkpoint (version 3) hold the wall-clock seconds the
+# Bytes [84, 92) of a checkpoint (versions 3 and 4) hold the wall-clock seconds the
 # run took, and its last 8 bytes the checksum over them: the only parts of
 # two checkpoints of the same state that differ between runs.
 CHECKPOINT_WALL_TIME = slice(84, 92)

@@ -2,14 +2,14 @@
 // Checkpoint files: the full solver state in one versioned binary file, so a
 // run can be resumed bit-identically.
 //
-// Layout (little-endian, version 3):
-//   "MPSCKPT3" | u32 version | u64 file size | u32 D | u32 sizeof(S) | u64 N
+// Layout (little-endian, version 4):
+//   "MPSCKPT4" | u32 version | u64 file size | u32 D | u32 sizeof(S) | u64 N
 //   | u64 moving walls | f64 time | i64 step | f64 dt | i64 list builds | i64 reorders
 //   | f64 wall-clock seconds the steps up to this state took, over every segment
 //   | u64 C, C x (string slot, string component)      the model's components
 //   | u64 K, K x (string key, f64 value)              every described parameter
 //   | walls: D x f64 velocity, f64 start, f64 stop
-//   | x, u (D x N) | p, n, nu_t (N) | kind, motion (N u8) | id (N i64)
+//   | x, u (D x N) | p, n, nu_t, dn (N) | kind, motion (N u8) | id (N i64)
 //   | x at the last neighbour-list build (D x N)      arrays in the scalar type S
 //   | u64 FNV-1a checksum of everything before it.
 // Strings are u32 length + bytes. The key list comes from the parameters'
@@ -18,8 +18,9 @@
 // list is rebuilt on restore from the saved build positions, which reproduces
 // it exactly. Files are written under a temporary name and renamed when
 // complete. A truncated, corrupted or wrong-version file is refused with a
-// message saying which. Version 2 (without the wall-clock seconds) is still
-// read; its wall time is unknown (NaN).
+// message saying which. Versions 2 (without the wall-clock seconds: its wall
+// time is unknown, NaN) and 3 (without dn, which no scheme carried then: read
+// as zero) are still read.
 
 #include <chrono>
 #include <cstdint>
@@ -49,8 +50,8 @@ class DamagedCheckpoint : public InvalidArgument {
   using InvalidArgument::InvalidArgument;
 };
 
-inline constexpr char checkpoint_magic[8] = {'M', 'P', 'S', 'C', 'K', 'P', 'T', '3'};
-inline constexpr std::uint32_t checkpoint_version = 3;
+inline constexpr char checkpoint_magic[8] = {'M', 'P', 'S', 'C', 'K', 'P', 'T', '4'};
+inline constexpr std::uint32_t checkpoint_version = 4;
 /// The oldest version read_checkpoint still reads.
 inline constexpr std::uint32_t checkpoint_oldest_version = 2;
 
@@ -178,6 +179,7 @@ void write_checkpoint(const std::filesystem::path& path, const St& s,
   w.put_bytes(P.p.data(), sizeof(S) * n);
   w.put_bytes(P.n.data(), sizeof(S) * n);
   w.put_bytes(s.nu_t.data(), sizeof(S) * n);
+  w.put_bytes(s.dn.data(), sizeof(S) * n);
   w.put_bytes(P.kind.data(), n);
   w.put_bytes(P.motion.data(), n);
   w.put_bytes(P.id.data(), sizeof(std::int64_t) * n);
@@ -274,13 +276,18 @@ double read_checkpoint(const std::filesystem::path& path, St& s,
     m.stop = S(r.get<double>());
   }
   auto& P = s.particles;
-  const std::size_t arrays = n * (3 * D * sizeof(S) + 3 * sizeof(S) + 2 + 8);
+  const std::size_t scalars = version >= 4 ? 4 : 3;  // p, n, nu_t (, dn)
+  const std::size_t arrays = n * (3 * D * sizeof(S) + scalars * sizeof(S) + 2 + 8);
   if (r.position() + arrays + 8 != buf.size()) throw InvalidArgument("checkpoint " + file + " is corrupted (wrong size)");
   r.get_bytes(P.x.data(), sizeof(S) * D * n);
   r.get_bytes(P.u.data(), sizeof(S) * D * n);
   r.get_bytes(P.p.data(), sizeof(S) * n);
   r.get_bytes(P.n.data(), sizeof(S) * n);
   r.get_bytes(s.nu_t.data(), sizeof(S) * n);
+  if (version >= 4)
+    r.get_bytes(s.dn.data(), sizeof(S) * n);
+  else
+    s.dn.setZero();
   r.get_bytes(P.kind.data(), n);
   r.get_bytes(P.motion.data(), n);
   r.get_bytes(P.id.data(), sizeof(std::int64_t) * n);

@@ -44,6 +44,35 @@
 // source), noise 0.083 but the Martin & Moyce (n^2 = 2, a/40) front error
 // 9.4 % against 8.8 %; particle shifting A = 0.01, noise 0.050 and 9.6 %.
 //
+// Density diffusion (diffusion = delta > 0, off by default): the number
+// density in the source term is n*_i + dn_i, where the offset dn is state
+// (State::dn, saved in checkpoints) that follows each fluid particle and
+// grows by, after each solve,
+//   dn_i += dt delta h c0 alpha n0 2d/(lambda n0) sum_j [p_j - p_i - rho0 g.r_ij] w_ij
+// over pairs of fluid unknowns (h = re/2, r_ij = x_j - x_i, p the solved
+// pressure): the hydrostatic-consistent diffusion of delta-SPH (Molteni &
+// Colagrossi 2009, eq. 11; Antuono et al. 2012), written as for
+// pressure::DeltaWcMps, with alpha n0 converting a pressure into a number
+// density. The recount n* still follows the particles; the offset, which
+// remembers from step to step, smooths the particle-scale part of the
+// deviation that the recount alone turns into pressure noise. It is zero
+// for a hydrostatic p, its pair terms are antisymmetric (the rates sum to
+// zero), and a particle on the free surface (or off the system) has dn = 0.
+// Measured on Zhou (l0 = 0.01 m, C = 0.1, to 1.3 s, one run each; P1 face
+// noise as the validation report defines it, its mean / rho g H, H2 RMS
+// error): off 0.096, 0.33, 0.037 m; delta = 0.1 / 0.3 / 0.6 / 1.0: 0.070 /
+// 0.056 / 0.058 / 0.065, mean 0.31 / 0.29 / 0.27 / 0.27, H2 0.038-0.039 m
+// (the noise measure itself varies by about +-20 % between neighbouring
+// settings); with particle shifting A = 0.01, delta = 0.3: 0.049, mean 0.34;
+// delta = 0.6: 0.042, mean 0.32, H2 0.041 m, 78 s against 61 s off (at C =
+// 0.2: 0.043, 0.31, 0.037 m, 34 s). Martin & Moyce (n^2 = 2, a/40) Z / H error:
+// off 8.8 % / 3.3 %, delta = 0.6 9.2 % / 5.9 %, with A = 0.01 9.4 % / 5.2 %.
+// Still water (l0 = 0.02 m, delta = 0.6): bed-pressure std 0.11 % of rho g H
+// against 0.26 %, mean 0.6 % lower. What remains of the noise is 50-100 Hz;
+// the 0.03 is not reached, and the diffusion stays off by default.
+// Smoothing in space instead (the deviation replaced by half or all of its
+// kernel average over the unknowns, no memory): 0.079 and 0.11.
+//
 // gamma = 0.5 by default: in still water (1 m x 0.5 m, l0 = 0.02 m, C = 0.1,
 // alpha = 1e-9 1/Pa) the bed pressure's standard deviation over t in [0.5, 1]
 // s is 0.7 % of its mean with 0.5 and 6 % with 0.01 (the small values of
@@ -85,6 +114,8 @@ struct SemiImplicitParameters {
   /// alpha [1/Pa]: artificial compressibility; unset (NaN): 1 / (rho0 c0^2)
   /// of the model's equation of state
   double compressibility = std::numeric_limits<double>::quiet_NaN();
+  /// delta [-]: density diffusion of the number-density offset (0: off)
+  double diffusion = 0;
   double tolerance = 1e-8;        ///< relative residual |A p - b| / |b| the solve must reach
   int max_iterations = 2000;      ///< conjugate-gradient iteration cap
   bool keep_negative_pressure = false;
@@ -99,6 +130,10 @@ struct SemiImplicitParameters {
            .unit = "1/Pa", .note = "default: 1 / (rho0 c0^2), the equation of state's compressibility", .lo = 0,
            .hi = 1e-3, .may_be_unset = true},
       compressibility);
+    v(Spec{.key = "diffusion", .flag = "diffusion", .label = "density diffusion of the PPE's number density (delta)",
+           .note = "dn += dt delta h c0 alpha n0 <lap (p - p_hydrostatic)>, h = re/2; 0 switches it off", .lo = 0,
+           .hi = 2},
+      diffusion);
     v(Spec{.key = "tolerance", .flag = "tolerance", .label = "PPE solver relative tolerance", .lo = 0, .hi = 1,
            .lo_open = true, .hi_open = true},
       tolerance);
@@ -172,7 +207,10 @@ class SemiImplicit {
       unknown_[i] = static_cast<long>(rows_.size());
       rows_.push_back(static_cast<Index>(i));
       active_.push_back(active);
-      if (!active) P.p[static_cast<Eigen::Index>(i)] = 0;
+      if (!active) {
+        P.p[static_cast<Eigen::Index>(i)] = 0;
+        s.dn[static_cast<Eigen::Index>(i)] = 0;  // a surface particle's n is not diffused
+      }
     }
     const auto m = static_cast<Eigen::Index>(rows_.size());
     if (m == 0) return;
@@ -226,7 +264,7 @@ class SemiImplicit {
       operators::DivergenceSum<D, S> div(P.u, i);
       c.for_each_pair(i, divergence_take, div);
       const double rhs = (1 - gamma) * double(rho) / double(dt) * double(gscale * div.sum) -
-                         gamma * double(rho) / double(dt * dt) * double(P.n[ii] - n0) / double(n0);
+                         gamma * double(rho) / double(dt * dt) * double(P.n[ii] + s.dn[ii] - n0) / double(n0);
       b_[kk] = -half_lap * rhs;
       x_[kk] = double(P.p[ii]);  // warm start
     });
@@ -249,10 +287,47 @@ class SemiImplicit {
           << cg_.error() << " > tolerance " << prm.tolerance << " (" << last_unknowns_ << " unknowns)";
       throw SimulationError(msg.str());
     }
+    if (prm.diffusion > 0) {
+      diffusion_rates(s, x_, rate_);
+      for (std::size_t k = 0; k < static_cast<std::size_t>(m); ++k)
+        s.dn[static_cast<Eigen::Index>(rows_[k])] += dt * S(rate_[k]);
+    }
     const bool clamp = !prm.keep_negative_pressure;
     operators::for_each_target(static_cast<std::size_t>(m), operators::All{}, [&](std::size_t k) {
       const S p = S(x_[static_cast<Eigen::Index>(k)]);
       P.p[static_cast<Eigen::Index>(rows_[k])] = clamp && p < 0 ? S(0) : p;
+    });
+  }
+
+  /// The diffusion's rate of change of the number-density offset, row by row
+  /// of the last assembled system, for the pressures p of those rows:
+  ///   rate_i = delta h c0 alpha n0 2d/(lambda n0) sum_j [p_j - p_i - rho0 g.r_ij] w_ij
+  /// over pairs of fluid unknowns (0 for other rows). Antisymmetric pair
+  /// terms: the rates sum to zero; zero for a hydrostatic p.
+  template <class St>
+  void diffusion_rates(const St& s, const Eigen::VectorXd& p, std::vector<double>& rate) const {
+    using S = typename St::S;
+    constexpr int D = St::D;
+    const auto c = s.context();
+    const auto& kind = s.particles.kind;
+    const auto m = rows_.size();
+    const Vec<D, S> rho_g = s.eos.density() * s.params.gravity;
+    const double h = double(c.w.radius()) / 2, n0 = double(s.reference.n0);
+    const double coef = prm.diffusion * h * double(s.eos.sound_speed()) * alpha_ * n0 * double(2 * D) /
+                        (double(s.reference.lambda) * n0);
+    const auto fluid_unknown = [&](std::size_t j) {
+      return kind[j] == Kind::Fluid && unknown_[j] >= 0 && active_[std::size_t(unknown_[j])];
+    };
+    rate.assign(m, 0.0);
+    operators::for_each_target(m, operators::All{}, [&](std::size_t k) {
+      const std::size_t i = rows_[k];
+      if (!active_[k] || kind[i] != Kind::Fluid) return;
+      const double p_i = p[static_cast<Eigen::Index>(k)];
+      double sum = 0;
+      c.for_each_pair(i, fluid_unknown, [&](const auto& pr) {
+        sum += (p[unknown_[pr.j]] - p_i - double(rho_g.dot(pr.r))) * double(pr.w);
+      });
+      rate[k] = coef * sum;
     });
   }
 
@@ -278,6 +353,7 @@ class SemiImplicit {
   std::vector<Index> rows_;
   std::vector<bool> active_;
   std::vector<int> count_;
+  std::vector<double> rate_;
   Eigen::SparseMatrix<double, Eigen::RowMajor, int> A_;
   Eigen::VectorXd b_, x_;
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double, Eigen::RowMajor, int>, Eigen::Lower | Eigen::Upper,
