@@ -139,7 +139,7 @@ std::vector<std::string> differing_defaults() {
 /// The effective configuration as TOML: every option, defaults included. An
 /// option not given that has no default (CLI11 writes key="", which it reads
 /// back as one empty value and refuses, e.g. a repeatable option with no
-/// value) becomes a comment.
+/// value) becomes the comment not_given_line(key).
 inline std::string config_text(const CLI::App& cli) {
   std::string text = cli.config_to_str(true, true);
   for (const CLI::Option* opt : cli.get_options()) {
@@ -147,7 +147,7 @@ inline std::string config_text(const CLI::App& cli) {
     const std::string& key = opt->get_lnames().front();
     const std::string line = "\n" + key + "=\"\"\n";
     if (const auto at = text.find(line); at != std::string::npos)
-      text.replace(at, line.size(), "\n# " + key + "= (not given)\n");
+      text.replace(at, line.size(), "\n" + not_given_line(key) + "\n");
   }
   return text;
 }

@@ -47,6 +47,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -185,6 +186,9 @@ inline std::string& effective_config() {
   static std::string text;
   return text;
 }
+/// The line detail::config_text (cli.hpp) writes there for an option not
+/// given that has no default; Run::execute writes the value the case chose instead.
+inline std::string not_given_line(std::string_view key) { return "# " + std::string(key) + "= (not given)"; }
 inline volatile std::sig_atomic_t g_signal = 0;
 extern "C" inline void on_signal(int s) { g_signal = s; }
 }  // namespace detail
@@ -293,7 +297,7 @@ class Run {
           // semi-implicit compressibility from c0) stays a comment.
           if constexpr (std::is_floating_point_v<std::decay_t<decltype(v)>>)
             if (std::isnan(v)) return;
-          const std::string unset = "# " + std::string(s.flag) + "= (not given)";
+          const std::string unset = detail::not_given_line(s.flag);
           const auto at = text.find("\n" + unset + "\n");
           if (!s.flag.empty() && at != std::string::npos)
             text.replace(at + 1, unset.size(), std::string(s.flag) + "=" + exact(v));
