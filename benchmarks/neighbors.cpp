@@ -3,7 +3,9 @@
 //   Build          first build of a new cell list (allocations included),
 //   Rebuild        rebuild after a small move (every point moved by <= 0.01 l0),
 //   Traverse       visit all pairs of the list, summing distances,
-//   SortedRebuild / SortedTraverse   the same after sorting the points by cell.
+//   SortedRebuild / SortedTraverse   the same after sorting the points by cell,
+//   Subdivisions   SortedRebuild with cells of edge re / m (third argument m;
+//                  the others use the cell list's default for D).
 // Counters: particles/s (items), pairs/s, and `pairs`, the number of unordered
 // pairs closer than re (each pair once), to compare with other codes on the
 // same point set.
@@ -60,8 +62,9 @@ template <int D>
 struct Listed : Setup<D> {
   mps::neighbors::CellList<D> cells;
   mps::neighbors::NeighborList nl;
-  Listed(const benchmark::State& st, bool sorted)
-      : Setup<D>(std::size_t(st.range(0)), double(st.range(1)) / 10.0), cells(this->lo, this->hi, this->re) {
+  Listed(const benchmark::State& st, bool sorted, int subdivisions = mps::neighbors::CellList<D>::default_subdivisions)
+      : Setup<D>(std::size_t(st.range(0)), double(st.range(1)) / 10.0),
+        cells(this->lo, this->hi, this->re, subdivisions) {
     cells.build(this->x);
     if (sorted) sort_by_cell(this->x, cells);
     cells.neighbor_list(this->x, this->re, nl);
@@ -88,9 +91,9 @@ void Build(benchmark::State& st) {
   counters(st, std::size_t(s.x.cols()), nl.pairs());
 }
 
-template <int D, bool Sorted>
+template <int D, bool Sorted, bool ByArgument = false>
 void Rebuild(benchmark::State& st) {
-  Listed<D> s(st, Sorted);
+  Listed<D> s = ByArgument ? Listed<D>(st, Sorted, int(st.range(2))) : Listed<D>(st, Sorted);
   auto& cells = s.cells;
   auto& nl = s.nl;
   std::mt19937_64 rng(7);
@@ -132,6 +135,13 @@ void sweep(benchmark::internal::Benchmark* b) {
   b->ArgNames({"N", "re_x10"})->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
+void by_subdivision(benchmark::internal::Benchmark* b) {
+  for (long n : {100000L, 1000000L})
+    for (long r10 : {21L, 31L})
+      for (long m : {1L, 2L, 3L}) b->Args({n, r10, m});
+  b->ArgNames({"N", "re_x10", "m"})->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
 }  // namespace
 
 // Memory bandwidth of this machine (one thread): copy of a 256 MiB array, to
@@ -155,6 +165,8 @@ BENCHMARK(Traverse<2, false>)->Name("Traverse<2>")->Apply(sweep);
 BENCHMARK(Traverse<3, false>)->Name("Traverse<3>")->Apply(sweep);
 BENCHMARK(Rebuild<2, true>)->Name("SortedRebuild<2>")->Apply(sweep);
 BENCHMARK(Rebuild<3, true>)->Name("SortedRebuild<3>")->Apply(sweep);
+BENCHMARK(Rebuild<2, true, true>)->Name("Subdivisions<2>")->Apply(by_subdivision);
+BENCHMARK(Rebuild<3, true, true>)->Name("Subdivisions<3>")->Apply(by_subdivision);
 BENCHMARK(Traverse<2, true>)->Name("SortedTraverse<2>")->Apply(sweep);
 BENCHMARK(Traverse<3, true>)->Name("SortedTraverse<3>")->Apply(sweep);
 

@@ -7,6 +7,7 @@
 
 #include "mps/neighbors/brute_force.hpp"
 #include "mps/neighbors/cell_list.hpp"
+#include "mps/neighbors/verlet.hpp"
 
 using mps::neighbors::NeighborList;
 
@@ -60,19 +61,31 @@ std::vector<std::vector<mps::Index>> restrict_to(const std::vector<std::vector<m
   return out;
 }
 
+// The cell list at every subdivision (cells of edge search / m), searched at
+// its search size and with cells a quarter larger than the radius (the rows
+// are cut by the radius, not the cell size): the same pairs as `expected`.
+// Sets of more than 10^4 points: m = 1 and 2 at the search size only.
 template <int D>
 std::size_t check_cell_list(const mps::VecField<D>& x, const mps::Vec<D>& lo, const mps::Vec<D>& hi, double radius,
                             const std::vector<std::vector<mps::Index>>& expected) {
-  mps::neighbors::CellList<D> cells(lo, hi, radius);
-  cells.build(x);
-  NeighborList nl;
-  cells.neighbor_list(x, radius, nl);
-  REQUIRE(nl.size() == static_cast<std::size_t>(x.cols()));
-  const auto got = as_sets(nl);
-  std::size_t mismatches = 0;
-  for (std::size_t i = 0; i < got.size(); ++i) mismatches += (got[i] != expected[i]);
-  CHECK(mismatches == 0);
-  return nl.pairs();
+  std::size_t pairs = 0;
+  const bool large = x.cols() > 10000;
+  for (int m = 1; m <= (large ? 2 : 4); ++m)
+    for (double search : {radius, 1.25 * radius}) {
+      if (large && search != radius) continue;
+      INFO("subdivisions " << m << ", search size / radius " << search / radius);
+      mps::neighbors::CellList<D> cells(lo, hi, search, m);
+      cells.build(x);
+      NeighborList nl;
+      cells.neighbor_list(x, radius, nl);
+      REQUIRE(nl.size() == static_cast<std::size_t>(x.cols()));
+      const auto got = as_sets(nl);
+      std::size_t mismatches = 0;
+      for (std::size_t i = 0; i < got.size(); ++i) mismatches += (got[i] != expected[i]);
+      CHECK(mismatches == 0);
+      pairs = nl.pairs();
+    }
+  return pairs;
 }
 
 template <int D>
@@ -121,14 +134,16 @@ TEMPLATE_TEST_CASE_SIG("cell list edge cases: faces, empty cells, one cell", "[n
     const mps::Vec<D> lo = mps::Vec<D>::Zero(), hi = mps::Vec<D>::Constant(1.0);
     NeighborList oracle;
     mps::neighbors::brute_force<D>(x, 0.02, oracle);
-    mps::neighbors::CellList<D> probe(lo, hi, 0.02);
+    mps::neighbors::CellList<D> probe(lo, hi, 0.02, 1), halves(lo, hi, 0.02, 2);
     CHECK(probe.cell_count() == static_cast<std::size_t>(std::pow(50, D)));
+    CHECK(halves.cell_count() == static_cast<std::size_t>(std::pow(100, D)));
+    CHECK(halves.cell_size() == Approx(0.01));
     check_cell_list<D>(x, lo, hi, 0.02, as_sets(oracle));
   }
   SECTION("a box smaller than one cell") {
     const auto x = random_points<D>(200, 0.1, 5);
     const mps::Vec<D> lo = mps::Vec<D>::Zero(), hi = mps::Vec<D>::Constant(0.1);
-    mps::neighbors::CellList<D> one(lo, hi, 0.5);
+    mps::neighbors::CellList<D> one(lo, hi, 0.5, 1);
     CHECK(one.cell_count() == 1);
     NeighborList oracle;
     mps::neighbors::brute_force<D>(x, 0.5, oracle);
@@ -142,11 +157,48 @@ TEMPLATE_TEST_CASE_SIG("cell list edge cases: faces, empty cells, one cell", "[n
     x(0, 17) = std::numeric_limits<double>::quiet_NaN();
     CHECK_THROWS_AS(cells.build(x), mps::InvalidArgument);
   }
-  SECTION("a radius beyond the cell size is refused") {
+  SECTION("subdivisions outside [1, 4] are refused") {
+    CHECK_THROWS_WITH((mps::neighbors::CellList<D>(mps::Vec<D>::Zero(), mps::Vec<D>::Constant(1.0), 0.1, 0)),
+                      Catch::Contains("subdivisions must be in [1, 4]"));
+    CHECK_THROWS_AS((mps::neighbors::CellList<D>(mps::Vec<D>::Zero(), mps::Vec<D>::Constant(1.0), 0.1, 5)),
+                    mps::InvalidArgument);
+  }
+  SECTION("a radius beyond the search size is refused") {
     const auto x = random_points<D>(50, 1.0, 9);
     mps::neighbors::CellList<D> cells(mps::Vec<D>::Zero(), mps::Vec<D>::Constant(1.0), 0.1);
     cells.build(x);
     NeighborList nl;
     CHECK_THROWS_AS(cells.neighbor_list(x, 0.2, nl), mps::InvalidArgument);
+  }
+}
+
+TEMPLATE_TEST_CASE_SIG("the Verlet list holds every pair within re + skin, those within re first", "[neighbors]",
+                       ((int D), D), 2, 3) {
+  const double l0 = 0.01;
+  const auto x = jittered_lattice<D>(D == 2 ? 2500 : 8000, l0, 0.2, 11 + D);
+  const mps::Vec<D> lo = x.rowwise().minCoeff().array() - l0, hi = x.rowwise().maxCoeff().array() + l0;
+  NeighborList big;
+  mps::neighbors::brute_force<D>(x, 3.6 * l0, big);
+  // re + skin = 2.5 l0: one cell per radius; 3.5 l0: two (half-cells).
+  using Verlet = mps::neighbors::VerletCellList<D, double>;
+  for (const auto& [re, cells] : {std::pair{2.1, 1}, std::pair{3.1, 2}}) {
+    INFO("re / l0 = " << re);
+    typename Verlet::parameters prm;
+    prm.reorder_every = 0;
+    Verlet v(prm, lo, hi, re * l0, l0);
+    CHECK(v.search().subdivisions() == cells);
+    auto y = x;
+    v.rebuild(y, [](const std::vector<mps::Index>&) {});
+    CHECK(as_sets(v.list()) == restrict_to<D>(as_sets(big), x, v.radius()));
+    std::size_t misplaced = 0;
+    for (std::size_t i = 0; i < v.list().size(); ++i) {
+      bool skin = false;
+      for (const auto j : v.list()[i]) {
+        const bool inside = (x.col(j) - x.col(Eigen::Index(i))).norm() < re * l0;
+        misplaced += inside && skin;
+        skin = skin || !inside;
+      }
+    }
+    CHECK(misplaced == 0);
   }
 }

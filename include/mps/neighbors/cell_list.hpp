@@ -1,12 +1,22 @@
 #pragma once
 // Cell-linked list for fixed-radius neighbour search.
 //
-// The box [lo, hi] is cut into cells of edge >= the search radius; a counting
-// sort puts the particles of each cell next to each other (CSR: cell_start +
-// sorted indices), so the neighbours of a particle lie in the 3^D cells around
-// its own. Rebuilt from scratch every time positions change enough, in O(N).
-// In row-major cell order the three cells of one stencil row are contiguous in
-// the sorted array, so each row is a single range (3 ranges in 2D, 9 in 3D).
+// The box [lo, hi] is cut into cells of edge search_size / m (m = the
+// subdivisions, 1 by default); a counting sort puts the particles of each
+// cell next to each other (CSR: cell_start + sorted indices), so the
+// neighbours of a particle within search_size lie in the (2m + 1)^D cells
+// around its own. Rebuilt from scratch every time positions change enough, in
+// O(N). In row-major cell order the cells of one stencil row are contiguous
+// in the sorted array, so each row is a single range (3 in 2D, 9 in 3D for
+// m = 1). With m >= 2 each row is also cut to what the particle's sphere
+// reaches: a row whose gap to the particle across y (and z) is at least the
+// radius is skipped, and its end cells along x are dropped while their gap
+// is. In 3D, m = 2 tests 10.5 radius^3 of cells per particle against the 27
+// of m = 1 (the sphere is 4.2; 98 against 250 candidates at 2.1 l0), in 22 rows
+// instead of 9: fewer candidates at the price of more rows, which pays once a
+// half-cell holds a few particles (radius >= 3 l0; the Verlet list chooses).
+// With m = 1 the 3^D cells are searched whole: cutting their corners cost
+// more than it saved.
 //
 // A point outside the box is an error (InvalidArgument naming the point),
 // never silently dropped or clamped into an edge cell.
@@ -16,6 +26,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -36,26 +47,46 @@ class CellList {
   using Point = Vec<D, S>;
   static constexpr std::string_view name = "cell list (counting sort, CSR)";
 
-  /// A grid over the closed box [lo, hi] with cells of edge at least `cell_size`.
-  CellList(const Point& lo, const Point& hi, S cell_size) : lo_(lo), hi_(hi), h_(cell_size) {
-    if (!(cell_size > S(0)) || !std::isfinite(cell_size))
-      throw InvalidArgument("CellList: cell size must be finite and > 0 m");
+  /// Cells per search radius along each axis when none is given: 2 in 3D,
+  /// 1 in 2D (measured, see the header).
+  static constexpr int default_subdivisions = D == 3 ? 2 : 1;
+
+  /// A grid over the closed box [lo, hi] for searches within `search_size`
+  /// (neighbor_list's radius may not exceed it): cells of edge at least
+  /// search_size / subdivisions.
+  CellList(const Point& lo, const Point& hi, S search_size, int subdivisions = default_subdivisions)
+      : lo_(lo), hi_(hi), m_(subdivisions), search_(search_size) {
+    if (!(search_size > S(0)) || !std::isfinite(search_size))
+      throw InvalidArgument("CellList: search size must be finite and > 0 m");
+    if (subdivisions < 1 || subdivisions > max_subdivisions)
+      throw InvalidArgument("CellList: subdivisions must be in [1, " + std::to_string(max_subdivisions) + "]");
+    h_ = search_size / S(subdivisions);
+    S extent = h_;
     std::size_t total = 1;
     for (int d = 0; d < D; ++d) {
       if (!(hi[d] >= lo[d]) || !std::isfinite(lo[d]) || !std::isfinite(hi[d]))
         throw InvalidArgument("CellList: box must satisfy lo <= hi with finite bounds");
-      const double cells = std::max(1.0, std::ceil(static_cast<double>((hi[d] - lo[d]) / cell_size)));
+      const double cells = std::max(1.0, std::ceil(static_cast<double>((hi[d] - lo[d]) / h_)));
       if (cells > 1e8) throw InvalidArgument("CellList: more than 1e8 cells along one axis; enlarge the cell size");
       dims_[d] = static_cast<Index>(cells);
       total *= dims_[d];
+      extent = std::max({extent, std::abs(lo[d]), std::abs(hi[d])});
     }
     if (total > std::numeric_limits<Index>::max() / 2)
       throw InvalidArgument("CellList: too many cells for 32-bit indices; enlarge the cell size or shrink the box");
     cell_start_.assign(total + 1, 0);
     inv_h_ = S(1) / h_;
+    // Gaps are shrunk by this much before they cut a row: many times the
+    // rounding of a coordinate, so a row is never cut short by round-off in
+    // the cell bounds (the exact distance test decides).
+    margin_ = S(64) * std::numeric_limits<S>::epsilon() * extent;
   }
 
+  /// Edge of a cell [m] (the search size / subdivisions).
   [[nodiscard]] S cell_size() const noexcept { return h_; }
+  /// Largest radius neighbor_list accepts [m].
+  [[nodiscard]] S search_size() const noexcept { return search_; }
+  [[nodiscard]] int subdivisions() const noexcept { return m_; }
   [[nodiscard]] const std::array<Index, D>& dims() const noexcept { return dims_; }
   [[nodiscard]] std::size_t cell_count() const noexcept { return cell_start_.size() - 1; }
   [[nodiscard]] const Point& lo() const noexcept { return lo_; }
@@ -105,34 +136,24 @@ class CellList {
   [[nodiscard]] const std::vector<Index>& cell_order() const noexcept { return sorted_; }
 
   /// Calls f(begin, end) for each run [begin, end) of cell_order() that holds
-  /// the candidates around cell `c`: one run per stencil row, because the three
-  /// cells of a row are adjacent in row-major order.
+  /// the candidates within r (r2 = r^2 <= search_size^2) of the point xi in
+  /// cell `c`: one run per stencil row the sphere reaches, each cut to the
+  /// cells along x that it reaches (their gap to xi below r).
   template <class F>
-  void for_each_range(Index c, F&& f) const {
-    std::array<Index, D> cc;
-    Index rest = c;
-    for (int d = 0; d < D; ++d) {
-      cc[d] = rest % dims_[d];
-      rest /= dims_[d];
-    }
-    const Index x_lo = cc[0] > 0 ? cc[0] - 1 : 0;
-    const Index x_hi = std::min<Index>(cc[0] + 1, dims_[0] - 1);
-    auto row = [&](Index base) { f(cell_start_[base + x_lo], cell_start_[base + x_hi + 1]); };
-    const Index y_lo = cc[1] > 0 ? cc[1] - 1 : 0, y_hi = std::min<Index>(cc[1] + 1, dims_[1] - 1);
-    if constexpr (D == 2) {
-      for (Index y = y_lo; y <= y_hi; ++y) row(y * dims_[0]);
-    } else {
-      const Index z_lo = cc[2] > 0 ? cc[2] - 1 : 0, z_hi = std::min<Index>(cc[2] + 1, dims_[2] - 1);
-      for (Index z = z_lo; z <= z_hi; ++z)
-        for (Index y = y_lo; y <= y_hi; ++y) row((z * dims_[1] + y) * dims_[0]);
+  void for_each_range(const Point& xi, Index c, S r2, F&& f) const {
+    switch (m_) {  // the same branch for every particle
+      case 1: return rows<1>(xi, c, r2, f);
+      case 2: return rows<2>(xi, c, r2, f);
+      case 3: return rows<3>(xi, c, r2, f);
+      default: return rows<4>(xi, c, r2, f);
     }
   }
 
   /// Full neighbour list of the points last passed to build(): every j != i
-  /// with |x_j - x_i| < radius. radius must not exceed the cell size.
+  /// with |x_j - x_i| < radius. radius must not exceed the search size.
   void neighbor_list(const VecField<D, S>& x, S radius, NeighborList& out) {
-    if (!(radius > S(0)) || radius > h_)
-      throw InvalidArgument("CellList::neighbor_list: radius must be in (0, cell size]");
+    if (!(radius > S(0)) || radius > search_)
+      throw InvalidArgument("CellList::neighbor_list: radius must be in (0, search size]");
     const auto n = static_cast<std::size_t>(x.cols());
     if (n != cell_of_.size()) throw InvalidArgument("CellList::neighbor_list: positions differ from the last build()");
     const S r2 = radius * radius;
@@ -164,7 +185,7 @@ class CellList {
         const std::size_t before = used;
         // Branch-free filter: every candidate is written, the cursor only
         // advances for a real neighbour (half the time of a branch per pair).
-        for_each_range(cell_of_[i], [&](Index rb, Index re_) {
+        for_each_range(xi, cell_of_[i], r2, [&](Index rb, Index re_) {
           if (buf.size() < used + (re_ - rb)) buf.resize(used + (re_ - rb) + 4096);
           Index* out_ptr = buf.data();
           for (Index k = rb; k < re_; ++k) {
@@ -205,8 +226,78 @@ class CellList {
   }
 
  private:
+  template <int M, class F>
+  void rows(const Point& xi, Index c, S r2, F& f) const {
+    if constexpr (M == 1) {
+      whole_stencil(c, f);
+      return;
+    }
+    // gap2[d][M + o]: squared gap along axis d from xi to the cell at offset o
+    // (infinite outside the grid), shrunk by the round-off margin. With u the
+    // offset of xi in its own cell, the gap is u + (|o| - 1) h below it and
+    // o h - u above: no branch but the grid's ends.
+    std::array<std::array<S, 2 * M + 1>, D> gap2;
+    std::array<Index, D> cc;
+    Index rest = c;
+    for (int d = 0; d < D; ++d) {
+      cc[d] = rest % dims_[d];
+      rest /= dims_[d];
+      const S u = xi[d] - lo_[d] - S(cc[d]) * h_;
+      gap2[d][M] = 0;
+      for (int o = 1; o <= M; ++o) {
+        const S below = std::max(S(0), u + S(o - 1) * h_ - margin_), above = std::max(S(0), S(o) * h_ - u - margin_);
+        gap2[d][M - o] = cc[d] >= Index(o) ? below * below : std::numeric_limits<S>::infinity();
+        gap2[d][M + o] = cc[d] + Index(o) < dims_[d] ? above * above : std::numeric_limits<S>::infinity();
+      }
+    }
+    // A row's end cells are dropped while their gap, with the row's, reaches
+    // r: counted, not searched (gaps grow away from the own cell).
+    auto row = [&](Index base, S g2) {
+      if (!(g2 < r2)) return;
+      int x_lo = 0, x_hi = 2 * M;
+      for (int o = 0; o < M; ++o) {
+        x_lo += !(gap2[0][o] + g2 < r2);
+        x_hi -= !(gap2[0][2 * M - o] + g2 < r2);
+      }
+      f(cell_start_[base + cc[0] + x_lo - M], cell_start_[base + cc[0] + x_hi - M + 1]);
+    };
+    if constexpr (D == 2) {
+      for (int y = 0; y <= 2 * M; ++y) row((cc[1] + y - M) * dims_[0], gap2[1][y]);
+    } else {
+      for (int z = 0; z <= 2 * M; ++z) {
+        if (!(gap2[2][z] < r2)) continue;
+        for (int y = 0; y <= 2 * M; ++y)
+          row(((cc[2] + z - M) * dims_[1] + cc[1] + y - M) * dims_[0], gap2[1][y] + gap2[2][z]);
+      }
+    }
+  }
+
+  // One cell per radius: the 3^D cells around c, whole (one range per row;
+  // cutting the corners costs more than the candidates it saves, measured).
+  template <class F>
+  void whole_stencil(Index c, F& f) const {
+    std::array<Index, D> cc;
+    Index rest = c;
+    for (int d = 0; d < D; ++d) {
+      cc[d] = rest % dims_[d];
+      rest /= dims_[d];
+    }
+    const Index x_lo = cc[0] > 0 ? cc[0] - 1 : 0, x_hi = std::min<Index>(cc[0] + 1, dims_[0] - 1);
+    const Index y_lo = cc[1] > 0 ? cc[1] - 1 : 0, y_hi = std::min<Index>(cc[1] + 1, dims_[1] - 1);
+    auto row = [&](Index base) { f(cell_start_[base + x_lo], cell_start_[base + x_hi + 1]); };
+    if constexpr (D == 2) {
+      for (Index y = y_lo; y <= y_hi; ++y) row(y * dims_[0]);
+    } else {
+      const Index z_lo = cc[2] > 0 ? cc[2] - 1 : 0, z_hi = std::min<Index>(cc[2] + 1, dims_[2] - 1);
+      for (Index z = z_lo; z <= z_hi; ++z)
+        for (Index y = y_lo; y <= y_hi; ++y) row((z * dims_[1] + y) * dims_[0]);
+    }
+  }
+
+  static constexpr int max_subdivisions = 4;
   Point lo_, hi_;
-  S h_, inv_h_;
+  int m_;
+  S search_, h_, inv_h_, margin_;
   std::array<Index, D> dims_{};
   std::vector<Index> cell_start_, cursor_, cell_of_, sorted_;
   std::vector<std::vector<Index>> local_;

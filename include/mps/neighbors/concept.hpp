@@ -12,9 +12,9 @@
 
 namespace mps::neighbors {
 
-/// A fixed-radius neighbour search over a box [lo, hi] with cells of at least
-/// a given size: build(x), then the CSR list of the pairs closer than a radius
-/// <= its cell size, and an order of the particles that improves locality.
+/// A fixed-radius neighbour search over a box [lo, hi] for radii up to a
+/// given search size: build(x), then the CSR list of the pairs closer than a
+/// radius <= that size, and an order of the particles that improves locality.
 template <class N, int D, class S>
 concept NeighborSearch = std::constructible_from<N, Vec<D, S>, Vec<D, S>, S> &&
     requires(N& n, const VecField<D, S>& x, S r, NeighborList& out) {

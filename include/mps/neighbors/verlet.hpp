@@ -23,6 +23,7 @@
 #include <concepts>
 #include <string_view>
 
+#include "mps/core/error.hpp"
 #include "mps/core/parameter.hpp"
 #include "mps/neighbors/cell_list.hpp"
 #include "mps/neighbors/concept.hpp"
@@ -48,12 +49,14 @@ class Verlet {
   };
 
   Verlet(const parameters& p, const Vec<D, S>& lo, const Vec<D, S>& hi, S re, S l0)
-      : prm_(p), l0_(l0), re_(re), radius_(re + p.skin_over_l0 * l0), search_(lo, hi, radius_) {
+      : prm_(p), l0_(l0), re_(re), radius_(re + p.skin_over_l0 * l0), search_(make_search(lo, hi, radius_, l0)) {
     validate_fields(p, name);
   }
 
   [[nodiscard]] const NeighborList& list() const noexcept { return list_; }
   [[nodiscard]] S radius() const noexcept { return radius_; }
+  /// The search the list is built with (its cells).
+  [[nodiscard]] const Search& search() const noexcept { return search_; }
   [[nodiscard]] long builds() const noexcept { return builds_; }
   [[nodiscard]] long reorders() const noexcept { return reorders_; }
   [[nodiscard]] const VecField<D, S>& positions_at_build() const noexcept { return x_at_build_; }
@@ -95,6 +98,24 @@ class Verlet {
   }
 
  private:
+  // A search that can cut its cells finer gets two cells per radius once the
+  // radius reaches 3 l0 (half-cells then hold about 1.5^D particles): in the
+  // neighbour benchmark (10^6 points, one thread) the 3D list at 3.5 l0, the
+  // solver's re + skin, builds in half the time, the 2D one in 0.85 of it;
+  // at 2.1 l0 one cell per radius is faster (benchmarks/README.md).
+  static Search make_search(const Vec<D, S>& lo, const Vec<D, S>& hi, S radius, S l0) {
+    if constexpr (std::constructible_from<Search, Vec<D, S>, Vec<D, S>, S, int>) {
+      if (radius >= 3 * l0) {
+        try {
+          return Search(lo, hi, radius, 2);
+        } catch (const InvalidArgument&) {  // 2^D times the cells is too many: one per radius
+        }
+      }
+      return Search(lo, hi, radius, 1);
+    } else
+      return Search(lo, hi, radius);
+  }
+
   // Stable partition of each particle's list: closer than re first.
   void inner_first(const VecField<D, S>& x) {
     const S re2 = re_ * re_;
