@@ -62,7 +62,7 @@ template <int D>
 struct Listed : Setup<D> {
   mps::neighbors::CellList<D> cells;
   mps::neighbors::NeighborList nl;
-  Listed(const benchmark::State& st, bool sorted, int subdivisions = mps::neighbors::CellList<D>::default_subdivisions)
+  Listed(const benchmark::State& st, bool sorted, int subdivisions = 1)
       : Setup<D>(std::size_t(st.range(0)), double(st.range(1)) / 10.0),
         cells(this->lo, this->hi, this->re, subdivisions) {
     cells.build(this->x);

@@ -47,14 +47,10 @@ class CellList {
   using Point = Vec<D, S>;
   static constexpr std::string_view name = "cell list (counting sort, CSR)";
 
-  /// Cells per search radius along each axis when none is given: 2 in 3D,
-  /// 1 in 2D (measured, see the header).
-  static constexpr int default_subdivisions = D == 3 ? 2 : 1;
-
   /// A grid over the closed box [lo, hi] for searches within `search_size`
   /// (neighbor_list's radius may not exceed it): cells of edge at least
   /// search_size / subdivisions.
-  CellList(const Point& lo, const Point& hi, S search_size, int subdivisions = default_subdivisions)
+  CellList(const Point& lo, const Point& hi, S search_size, int subdivisions = 1)
       : lo_(lo), hi_(hi), m_(subdivisions), search_(search_size) {
     if (!(search_size > S(0)) || !std::isfinite(search_size))
       throw InvalidArgument("CellList: search size must be finite and > 0 m");
@@ -137,12 +133,12 @@ class CellList {
 
   /// Calls f(begin, end) for each run [begin, end) of cell_order() that holds
   /// the candidates within r (r2 = r^2 <= search_size^2) of the point xi in
-  /// cell `c`: one run per stencil row the sphere reaches, each cut to the
-  /// cells along x that it reaches (their gap to xi below r).
+  /// cell `c`: one run per stencil row; with m >= 2 only the rows the sphere
+  /// reaches, each cut to the cells along x that it reaches.
   template <class F>
   void for_each_range(const Point& xi, Index c, S r2, F&& f) const {
     switch (m_) {  // the same branch for every particle
-      case 1: return rows<1>(xi, c, r2, f);
+      case 1: return whole_stencil(c, f);
       case 2: return rows<2>(xi, c, r2, f);
       case 3: return rows<3>(xi, c, r2, f);
       default: return rows<4>(xi, c, r2, f);
@@ -228,20 +224,13 @@ class CellList {
  private:
   template <int M, class F>
   void rows(const Point& xi, Index c, S r2, F& f) const {
-    if constexpr (M == 1) {
-      whole_stencil(c, f);
-      return;
-    }
     // gap2[d][M + o]: squared gap along axis d from xi to the cell at offset o
     // (infinite outside the grid), shrunk by the round-off margin. With u the
     // offset of xi in its own cell, the gap is u + (|o| - 1) h below it and
     // o h - u above: no branch but the grid's ends.
     std::array<std::array<S, 2 * M + 1>, D> gap2;
-    std::array<Index, D> cc;
-    Index rest = c;
+    const auto cc = coordinates(c);
     for (int d = 0; d < D; ++d) {
-      cc[d] = rest % dims_[d];
-      rest /= dims_[d];
       const S u = xi[d] - lo_[d] - S(cc[d]) * h_;
       gap2[d][M] = 0;
       for (int o = 1; o <= M; ++o) {
@@ -276,12 +265,7 @@ class CellList {
   // cutting the corners costs more than the candidates it saves, measured).
   template <class F>
   void whole_stencil(Index c, F& f) const {
-    std::array<Index, D> cc;
-    Index rest = c;
-    for (int d = 0; d < D; ++d) {
-      cc[d] = rest % dims_[d];
-      rest /= dims_[d];
-    }
+    const auto cc = coordinates(c);
     const Index x_lo = cc[0] > 0 ? cc[0] - 1 : 0, x_hi = std::min<Index>(cc[0] + 1, dims_[0] - 1);
     const Index y_lo = cc[1] > 0 ? cc[1] - 1 : 0, y_hi = std::min<Index>(cc[1] + 1, dims_[1] - 1);
     auto row = [&](Index base) { f(cell_start_[base + x_lo], cell_start_[base + x_hi + 1]); };
@@ -292,6 +276,16 @@ class CellList {
       for (Index z = z_lo; z <= z_hi; ++z)
         for (Index y = y_lo; y <= y_hi; ++y) row((z * dims_[1] + y) * dims_[0]);
     }
+  }
+
+  // The cell's coordinates along each axis (row-major, x fastest).
+  [[nodiscard]] std::array<Index, D> coordinates(Index c) const noexcept {
+    std::array<Index, D> cc;
+    for (int d = 0; d < D; ++d) {
+      cc[d] = c % dims_[d];
+      c /= dims_[d];
+    }
+    return cc;
   }
 
   static constexpr int max_subdivisions = 4;
