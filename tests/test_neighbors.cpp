@@ -9,6 +9,10 @@
 #include "mps/neighbors/cell_list.hpp"
 #include "mps/neighbors/verlet.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 using mps::neighbors::NeighborList;
 
 namespace {
@@ -202,3 +206,41 @@ TEMPLATE_TEST_CASE_SIG("the Verlet list holds every pair within re + skin, those
     CHECK(misplaced == 0);
   }
 }
+
+#ifdef _OPENMP
+TEMPLATE_TEST_CASE_SIG("one list reused: the same list on 1, 2, 3 and 5 threads as the counts rise and fall",
+                       "[neighbors]", ((int D), D), 2, 3) {
+  // Each thread writes into a part of the reused list sized from the last
+  // list's counts; when the counts rise by more than the margin (the points
+  // squeezed together) a part spills into a buffer and the parts are merged.
+  // Every path must give the list a fresh single-threaded search gives,
+  // entry for entry, and that list must equal the brute force.
+  const double l0 = 0.01, radius = 3.1 * l0;
+  const auto loose = jittered_lattice<D>(D == 2 ? 10000 : 15625, l0, 0.2, 5 + D);
+  const mps::VecField<D> dense = 0.75 * loose;  // 1.8x (2D), 2.4x (3D) the neighbours
+  const mps::Vec<D> lo = loose.rowwise().minCoeff().array() - l0, hi = loose.rowwise().maxCoeff().array() + l0;
+  NeighborList oracle_loose, oracle_dense;
+  mps::neighbors::brute_force<D>(loose, radius, oracle_loose);
+  mps::neighbors::brute_force<D>(dense, radius, oracle_dense);
+  const int threads = omp_get_max_threads();
+  for (int nt : {1, 2, 3, 5}) {
+    INFO(nt << " threads");
+    mps::neighbors::CellList<D> cells(lo, hi, radius);
+    NeighborList reused;
+    int step = 0;
+    for (const auto* x : {&loose, &dense, &dense, &loose, &dense}) {
+      INFO("list " << step++ << (x == &dense ? " (dense)" : " (loose)"));
+      cells.build(*x);
+      omp_set_num_threads(nt);
+      cells.neighbor_list(*x, radius, reused);
+      omp_set_num_threads(1);
+      NeighborList fresh;
+      cells.neighbor_list(*x, radius, fresh);
+      omp_set_num_threads(threads);
+      CHECK(reused.offset == fresh.offset);
+      CHECK(reused.index == fresh.index);
+      if (nt == 1) CHECK(as_sets(fresh) == as_sets(x == &dense ? oracle_dense : oracle_loose));
+    }
+  }
+}
+#endif

@@ -153,18 +153,27 @@ class CellList {
     const auto n = static_cast<std::size_t>(x.cols());
     if (n != cell_of_.size()) throw InvalidArgument("CellList::neighbor_list: positions differ from the last build()");
     const S r2 = radius * radius;
+    // The list `out` held before, if it is one of these n points: its counts
+    // size each thread's part of the new one.
+    const bool previous = out.offset.size() == n + 1 && out.offset[n] == out.index.size();
     out.offset.resize(n + 1);
     int threads = 1;
 #ifdef _OPENMP
     threads = omp_get_max_threads();
 #endif
     if (static_cast<int>(local_.size()) < threads) local_.resize(static_cast<std::size_t>(threads));
-    // One pass: each thread fills a contiguous range of particles into its own
-    // buffer (kept between builds), then the buffers are concatenated. The
-    // first thread's buffer is the list itself, so one thread holds the list
-    // once (no copy), and t threads hold it (2t - 1)/t times. Buffers grow by
-    // what they need, never doubled in size: memory touched is memory used.
-    bool overflow = false;
+    part_.resize(static_cast<std::size_t>(threads) + 1);
+    // One pass, the particles cut into one contiguous range per thread. Each
+    // thread writes its pairs into its own part of out.index, sized from the
+    // previous list's count for the same particles plus a margin (1/16 and
+    // 4096 entries), so that one list is held, not a list and per-thread
+    // copies; with one thread, or on the first list of these points, the part
+    // grows as needed. A thread whose part fills goes on in a buffer of its
+    // own, and the parts are then merged into a new list (one allocation,
+    // only when the counts grew by more than the margin). Then each part
+    // moves down to its place (in thread order: a part only moves towards
+    // the front, over space already vacated).
+    bool overflow = false, spilled = false;
 #pragma omp parallel num_threads(threads)
     {
       int t = 0, nt = 1;
@@ -172,26 +181,63 @@ class CellList {
       t = omp_get_thread_num();
       nt = omp_get_num_threads();
 #endif
-      const std::size_t b = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
-      const std::size_t e = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
-      auto& buf = t == 0 ? out.index : local_[static_cast<std::size_t>(t)];
-      std::size_t used = 0;
+      const auto first = [&](int k) { return n * static_cast<std::size_t>(k) / static_cast<std::size_t>(nt); };
+#pragma omp single
+      {
+        std::size_t start = 0;
+        for (int k = 0; k < nt; ++k) {
+          const std::size_t cap = nt == 1 || !previous
+                                      ? 0
+                                      : (out.offset[first(k + 1)] - out.offset[first(k)]) * 17 / 16 + 4096;
+          part_[std::size_t(k)] = {start, cap, 0, 0};
+          start += cap;
+        }
+        if (nt > 1 && previous) out.index.resize(start);
+      }  // implicit barrier: the parts are set, out.index sized
+      const std::size_t b = first(t), e = first(t + 1);
+      Part& mine = part_[std::size_t(t)];
+      const bool grow = nt == 1 || !previous;  // one thread, or no sizes to go by
+      auto& spill = local_[std::size_t(t)];
+      // Where the thread writes: `base`, `used` of `cap` entries; `done`
+      // entries went to its part before it filled and the spill took over.
+      Index* base = out.index.data() + (t == 0 ? 0 : mine.start);
+      std::size_t used = 0, done = 0;
+      std::size_t cap = t == 0 && grow ? out.index.size() : mine.capacity;
+      bool in_spill = false;
+      auto make_room = [&](std::size_t len) {  // rare: the list grows or the part is full
+        if (t == 0 && grow) {
+          out.index.resize(used + len + 4096);
+          base = out.index.data();
+          cap = out.index.size();
+          return;
+        }
+        if (!in_spill) {
+          in_spill = true;
+          done = used;
+          used = 0;
+        }
+        if (spill.size() < used + len) spill.resize(used + len + 4096);
+        base = spill.data();
+        cap = spill.size();
+      };
       for (std::size_t i = b; i < e; ++i) {
         const Point xi = x.col(static_cast<Eigen::Index>(i));
-        const std::size_t before = used;
-        // Branch-free filter: every candidate is written, the cursor only
-        // advances for a real neighbour (half the time of a branch per pair).
+        const std::size_t before = done + used;
         for_each_range(xi, cell_of_[i], r2, [&](Index rb, Index re_) {
-          if (buf.size() < used + (re_ - rb)) buf.resize(used + (re_ - rb) + 4096);
-          Index* out_ptr = buf.data();
+          if (used + static_cast<std::size_t>(re_ - rb) > cap) make_room(static_cast<std::size_t>(re_ - rb));
+          // Branch-free filter: every candidate is written, the cursor only
+          // advances for a real neighbour (half the time of a branch per pair).
+          Index* out_ptr = base;
           for (Index k = rb; k < re_; ++k) {
             const Index j = sorted_[k];
             out_ptr[used] = j;
             used += static_cast<std::size_t>(((x.col(j) - xi).squaredNorm() < r2) & (j != i));
           }
         });
-        out.offset[i + 1] = static_cast<Index>(used - before);  // count for now
+        out.offset[i + 1] = static_cast<Index>(done + used - before);  // count for now
       }
+      mine.used = in_spill ? done : used;
+      mine.spilled = in_spill ? used : 0;
 #pragma omp barrier
 #pragma omp single
       {
@@ -202,11 +248,35 @@ class CellList {
           if (total > std::numeric_limits<Index>::max()) overflow = true;
           out.offset[i + 1] = static_cast<Index>(total);
         }
-        if (!overflow) out.index.resize(total);
+        if (!overflow) {
+          for (int k = 0; k < nt; ++k) spilled = spilled || part_[std::size_t(k)].spilled > 0;
+          if (spilled) {  // merge: part, then its spill, thread by thread
+            // Room for the next list's parts (the margins), so that it
+            // needs no allocation.
+            std::vector<Index> merged;
+            merged.reserve(total + total / 16 + 4096 * static_cast<std::size_t>(nt));
+            merged.resize(total);
+            for (int k = 0; k < nt; ++k) {
+              const Part& p = part_[std::size_t(k)];
+              auto to = merged.begin() + static_cast<std::ptrdiff_t>(out.offset[first(k)]);
+              to = std::copy_n(out.index.begin() + static_cast<std::ptrdiff_t>(p.start), p.used, to);
+              std::copy_n(local_[std::size_t(k)].begin(), p.spilled, to);
+            }
+            out.index.swap(merged);
+          } else {
+            for (int k = 1; k < nt; ++k) {
+              const Part& p = part_[std::size_t(k)];
+              const auto from = out.index.begin() + static_cast<std::ptrdiff_t>(p.start);
+              const auto to = out.index.begin() + static_cast<std::ptrdiff_t>(out.offset[first(k)]);
+              if (to != from) std::copy(from, from + static_cast<std::ptrdiff_t>(p.used), to);  // to < from
+            }
+            out.index.resize(total);
+          }
+        }
       }
-      if (!overflow && t > 0 && b < e)
-        std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(used), out.index.begin() + out.offset[b]);
     }
+    if (spilled)  // a spill is rare (the first list, or a jump in the counts): hold no buffers between lists
+      for (auto& buffer : local_) std::vector<Index>().swap(buffer);
     if (overflow) throw InvalidArgument("CellList::neighbor_list: more than 2^32 pairs; reduce N or the radius");
   }
 
@@ -294,7 +364,14 @@ class CellList {
   S search_, h_, inv_h_, margin_;
   std::array<Index, D> dims_{};
   std::vector<Index> cell_start_, cursor_, cell_of_, sorted_;
+  // A thread's part of the list being written: where it starts in the
+  // list's storage, how many entries it may take there, how many it took,
+  // and how many went to the thread's spill buffer after it filled.
+  struct Part {
+    std::size_t start = 0, capacity = 0, used = 0, spilled = 0;
+  };
   std::vector<std::vector<Index>> local_;
+  std::vector<Part> part_;
 };
 
 static_assert(NeighborSearch<CellList<2>, 2, double>);

@@ -80,6 +80,23 @@
 // case (alpha = 1e-6) gamma = 0.1 / 0.5 / 0.9 give a P1 noise of 0.077 /
 // 0.072 / 0.104.
 //
+// What the two coefficients are: the correction moves a particle by
+// -(dt^2/rho) grad p, so the number density after it is, to first order,
+// n* + n0 (dt^2/rho) <lap p>, and the equation above is the backward-Euler
+// step of a fluid of compressibility alpha / gamma with a bulk viscosity
+// rho zeta,
+//   (alpha / gamma) p = (n^{n+1} - n0) / n0 - (alpha / gamma) rho zeta div u^{n+1},
+//   zeta = (1 - gamma) dt / (rho alpha)  [m^2/s]
+// (substitute u^{n+1} = u* - (dt/rho) grad p): gamma sets the sound speed,
+// c0 sqrt(gamma) for the default alpha, and the damping of compression
+// waves. With the defaults on Zhou (dt ~ 3e-4 s) zeta ~ 0.18 m^2/s. The P1
+// noise follows the stiffness, not the damping: at the default stiffness
+// (alpha / gamma = 1.7e-6 1/Pa) zeta ~ 0 / 0.02 / 0.18 / 1 m^2/s (gamma = 1 /
+// 0.9 / 0.5 / 0.15) give 0.105 / 0.088 / 0.083 / 0.103, and at the
+// stiffness of c0 (8.5e-7 1/Pa) zeta ~ 1 / 3 m^2/s give 0.107 / 0.127 (one
+// run each, 2026-12-17; the noise measure varies by about +-20 % between
+// runs of neighbouring settings).
+//
 // Negative pressures (tension) are set to 0 after the solve unless
 // keep_negative_pressure, as in WC-MPS; the correction uses the minimum-form
 // gradient. No sound speed: signal_speed() is 0, so the time step follows the
