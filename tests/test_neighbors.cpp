@@ -208,38 +208,45 @@ TEMPLATE_TEST_CASE_SIG("the Verlet list holds every pair within re + skin, those
 }
 
 #ifdef _OPENMP
-TEMPLATE_TEST_CASE_SIG("one list reused: the same list on 1, 2, 3 and 5 threads as the counts rise and fall",
+TEMPLATE_TEST_CASE_SIG("one list reused: the same list on 1, 2, 3 and 5 threads as the counts rise (a little or much) and fall",
                        "[neighbors]", ((int D), D), 2, 3) {
   // Each thread writes into a part of the reused list sized from the last
   // list's counts; when the counts rise by more than the margin (the points
-  // squeezed together) a part spills into a buffer and the parts are merged.
-  // Every path must give the list a fresh single-threaded search gives,
-  // entry for entry, and that list must equal the brute force.
+  // squeezed together) a part spills into a buffer and the parts are merged;
+  // when they rise by less, step by step, past the storage's room, the
+  // storage is allocated anew. Every path must give the list a fresh
+  // single-threaded search gives, entry for entry, and that list must equal
+  // the brute force.
   const double l0 = 0.01, radius = 3.1 * l0;
   const auto loose = jittered_lattice<D>(D == 2 ? 10000 : 15625, l0, 0.2, 5 + D);
-  const mps::VecField<D> dense = 0.75 * loose;  // 1.8x (2D), 2.4x (3D) the neighbours
   const mps::Vec<D> lo = loose.rowwise().minCoeff().array() - l0, hi = loose.rowwise().maxCoeff().array() + l0;
-  NeighborList oracle_loose, oracle_dense;
-  mps::neighbors::brute_force<D>(loose, radius, oracle_loose);
-  mps::neighbors::brute_force<D>(dense, radius, oracle_dense);
+  // Squeezed by 0.985, 0.97, 0.955: 3-5 % more neighbours each (less than
+  // the margin); by 0.75: 1.8x (2D), 2.4x (3D) the neighbours.
+  const std::vector<double> scales{1, 0.985, 0.97, 0.955, 0.75};
+  std::vector<mps::VecField<D>> sets;
+  std::vector<NeighborList> oracles(scales.size());
+  for (std::size_t k = 0; k < scales.size(); ++k) {
+    sets.push_back(scales[k] * loose);
+    mps::neighbors::brute_force<D>(sets[k], radius, oracles[k]);
+  }
   const int threads = omp_get_max_threads();
   for (int nt : {1, 2, 3, 5}) {
     INFO(nt << " threads");
     mps::neighbors::CellList<D> cells(lo, hi, radius);
     NeighborList reused;
     int step = 0;
-    for (const auto* x : {&loose, &dense, &dense, &loose, &dense}) {
-      INFO("list " << step++ << (x == &dense ? " (dense)" : " (loose)"));
-      cells.build(*x);
+    for (std::size_t k : {0, 1, 2, 3, 4, 4, 0, 4}) {
+      INFO("list " << step++ << ": points squeezed by " << scales[k]);
+      cells.build(sets[k]);
       omp_set_num_threads(nt);
-      cells.neighbor_list(*x, radius, reused);
+      cells.neighbor_list(sets[k], radius, reused);
       omp_set_num_threads(1);
       NeighborList fresh;
-      cells.neighbor_list(*x, radius, fresh);
+      cells.neighbor_list(sets[k], radius, fresh);
       omp_set_num_threads(threads);
       CHECK(reused.offset == fresh.offset);
       CHECK(reused.index == fresh.index);
-      if (nt == 1) CHECK(as_sets(fresh) == as_sets(x == &dense ? oracle_dense : oracle_loose));
+      if (nt == 1) CHECK(as_sets(fresh) == as_sets(oracles[k]));
     }
   }
 }

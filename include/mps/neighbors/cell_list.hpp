@@ -161,8 +161,8 @@ class CellList {
 #ifdef _OPENMP
     threads = omp_get_max_threads();
 #endif
-    if (static_cast<int>(local_.size()) < threads) local_.resize(static_cast<std::size_t>(threads));
-    part_.resize(static_cast<std::size_t>(threads) + 1);
+    if (static_cast<int>(spill_.size()) < threads) spill_.resize(static_cast<std::size_t>(threads));
+    part_.resize(static_cast<std::size_t>(threads));
     // One pass, the particles cut into one contiguous range per thread. Each
     // thread writes its pairs into its own part of out.index, sized from the
     // previous list's count for the same particles plus a margin (1/16 and
@@ -172,7 +172,10 @@ class CellList {
     // own, and the parts are then merged into a new list (one allocation,
     // only when the counts grew by more than the margin). Then each part
     // moves down to its place (in thread order: a part only moves towards
-    // the front, over space already vacated).
+    // the front, over space already vacated). The storage keeps 1/16 of room
+    // beyond the parts; counts that grow past it, a little at a time, get
+    // new storage with room again (the old freed first), not the doubling
+    // of std::vector.
     bool overflow = false, spilled = false;
 #pragma omp parallel num_threads(threads)
     {
@@ -192,15 +195,24 @@ class CellList {
           part_[std::size_t(k)] = {start, cap, 0, 0};
           start += cap;
         }
-        if (nt > 1 && previous) out.index.resize(start);
+        if (nt > 1 && previous) {
+          // Storage that grows is allocated anew with room (not doubled by
+          // std::vector, nor copied: the old entries are not needed), the
+          // old freed first, so that the peak does not hold both.
+          if (start > out.index.capacity()) {
+            std::vector<Index>().swap(out.index);
+            out.index.reserve(with_room(start));
+          }
+          out.index.resize(start);
+        }
       }  // implicit barrier: the parts are set, out.index sized
       const std::size_t b = first(t), e = first(t + 1);
       Part& mine = part_[std::size_t(t)];
       const bool grow = nt == 1 || !previous;  // one thread, or no sizes to go by
-      auto& spill = local_[std::size_t(t)];
+      auto& spill = spill_[std::size_t(t)];
       // Where the thread writes: `base`, `used` of `cap` entries; `done`
       // entries went to its part before it filled and the spill took over.
-      Index* base = out.index.data() + (t == 0 ? 0 : mine.start);
+      Index* base = out.index.data() + mine.start;
       std::size_t used = 0, done = 0;
       std::size_t cap = t == 0 && grow ? out.index.size() : mine.capacity;
       bool in_spill = false;
@@ -251,16 +263,16 @@ class CellList {
         if (!overflow) {
           for (int k = 0; k < nt; ++k) spilled = spilled || part_[std::size_t(k)].spilled > 0;
           if (spilled) {  // merge: part, then its spill, thread by thread
-            // Room for the next list's parts (the margins), so that it
-            // needs no allocation.
+            // Room for the next list's parts (the margins), and 1/16 more,
+            // so that the next lists need no allocation.
             std::vector<Index> merged;
-            merged.reserve(total + total / 16 + 4096 * static_cast<std::size_t>(nt));
+            merged.reserve(with_room(total + total / 16 + 4096 * static_cast<std::size_t>(nt)));
             merged.resize(total);
             for (int k = 0; k < nt; ++k) {
               const Part& p = part_[std::size_t(k)];
               auto to = merged.begin() + static_cast<std::ptrdiff_t>(out.offset[first(k)]);
               to = std::copy_n(out.index.begin() + static_cast<std::ptrdiff_t>(p.start), p.used, to);
-              std::copy_n(local_[std::size_t(k)].begin(), p.spilled, to);
+              std::copy_n(spill_[std::size_t(k)].begin(), p.spilled, to);
             }
             out.index.swap(merged);
           } else {
@@ -276,7 +288,7 @@ class CellList {
       }
     }
     if (spilled)  // a spill is rare (the first list, or a jump in the counts): hold no buffers between lists
-      for (auto& buffer : local_) std::vector<Index>().swap(buffer);
+      for (auto& buffer : spill_) std::vector<Index>().swap(buffer);
     if (overflow) throw InvalidArgument("CellList::neighbor_list: more than 2^32 pairs; reduce N or the radius");
   }
 
@@ -358,6 +370,9 @@ class CellList {
     return cc;
   }
 
+  // Capacity for a list of `entries`, with 1/16 to grow into.
+  static constexpr std::size_t with_room(std::size_t entries) noexcept { return entries + entries / 16; }
+
   static constexpr int max_subdivisions = 4;
   Point lo_, hi_;
   int m_;
@@ -370,7 +385,7 @@ class CellList {
   struct Part {
     std::size_t start = 0, capacity = 0, used = 0, spilled = 0;
   };
-  std::vector<std::vector<Index>> local_;
+  std::vector<std::vector<Index>> spill_;
   std::vector<Part> part_;
 };
 
