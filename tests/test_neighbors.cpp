@@ -153,6 +153,18 @@ TEMPLATE_TEST_CASE_SIG("cell list edge cases: faces, empty cells, one cell", "[n
     mps::neighbors::brute_force<D>(x, 0.5, oracle);
     check_cell_list<D>(x, lo, hi, 0.5, as_sets(oracle));
   }
+  SECTION("coincident points are each other's neighbours, never their own") {
+    // 100 points on one spot (more than one chunk of candidates, and every
+    // distance among them 0), 100 around it; the list skips a particle by
+    // its place, not by its distance.
+    auto x = random_points<D>(200, 0.1, 11);
+    for (Eigen::Index i = 0; i < 200; i += 2) x.col(i) = mps::Vec<D>::Constant(0.05);
+    const mps::Vec<D> lo = mps::Vec<D>::Zero(), hi = mps::Vec<D>::Constant(0.1);
+    NeighborList oracle;
+    mps::neighbors::brute_force<D>(x, 0.03, oracle);
+    CHECK(oracle[0].size() >= 99);
+    check_cell_list<D>(x, lo, hi, 0.03, as_sets(oracle));
+  }
   SECTION("a point outside the box is an error that names it") {
     auto x = random_points<D>(50, 1.0, 9);
     x(0, 17) = 1.5;
@@ -220,8 +232,8 @@ TEMPLATE_TEST_CASE_SIG("one list reused: the same list on 1, 2, 3 and 5 threads 
   const double l0 = 0.01, radius = 3.1 * l0;
   const auto loose = jittered_lattice<D>(D == 2 ? 10000 : 15625, l0, 0.2, 5 + D);
   const mps::Vec<D> lo = loose.rowwise().minCoeff().array() - l0, hi = loose.rowwise().maxCoeff().array() + l0;
-  // Squeezed by 0.985, 0.97, 0.955: 3-5 % more neighbours each (less than
-  // the margin); by 0.75: 1.8x (2D), 2.4x (3D) the neighbours.
+  // Squeezed by 0.985, 0.97, 0.955: 4-5 % (2D), 5-6 % (3D) more neighbours
+  // each (less than the margin); by 0.75: 1.8x (2D), 2.4x (3D) the neighbours.
   const std::vector<double> scales{1, 0.985, 0.97, 0.955, 0.75};
   std::vector<mps::VecField<D>> sets;
   std::vector<NeighborList> oracles(scales.size());

@@ -562,6 +562,12 @@ if "kleefsman" in only:
         hit = (p > level) & (t >= after)
         return float(t[np.argmax(hit)]) if hit.any() else float("nan")
 
+    def fall(t, h, drop=0.01):
+        # First time the height reads `drop` below its start, the mean over
+        # t <= 20 ms (the measured H4 swings by +-4 mm in that time).
+        hit = h < h[t <= 0.02].mean() - drop
+        return float(t[np.argmax(hit)]) if hit.any() else float("nan")
+
     def window(t, p, a, b):
         sel = (t >= a) & (t <= b)
         return float(p[sel].mean()) if sel.any() else float("nan")
@@ -588,6 +594,15 @@ if "kleefsman" in only:
         save(fig, "kleefsman_heights_l0_%g.png" % kl0)
         row(side, "P1 onset (first > 1 kPa) [s], %s" % tag, onset(t, p["P1_Pa"]), r, "measured %.3f s" %
             onset(ref_p["t_s"], ref_p["P1_Pa"]))
+        # The same onset on a clock that starts with the column's fall: the
+        # measured H4 falls 1 cm at 0.068 s, sooner than an instantaneous
+        # release can (0.099 s from the t = 0+ potential flow, 0.104 s in 2D
+        # runs converged in l0), so the data's t = 0 lies after the gate
+        # began to open; this figure does not depend on where it lies.
+        ref_fall, fall4 = fall(ref_h["t_s"], ref_h["H4_m"]), fall(t, p["H4_m"])
+        row(side, "H4 first 1 cm fall [s], %s" % tag, fall4, r, "measured %.3f s" % ref_fall)
+        row(side, "P1 onset after H4's first 1 cm fall [s], %s" % tag, onset(t, p["P1_Pa"]) - fall4, r,
+            "measured %.3f s" % (onset(ref_p["t_s"], ref_p["P1_Pa"]) - ref_fall))
         first = (t >= 0.3) & (t <= 0.6)
         if first.any():
             k = np.argmax(p["P1_Pa"][first])

@@ -15,8 +15,9 @@
 // of m = 1 (the sphere is 4.2; 98 against 250 candidates at 2.1 l0), in 22 rows
 // instead of 9: fewer candidates at the price of more rows, which pays once a
 // half-cell holds a few particles (radius >= 3 l0; the Verlet list chooses).
-// With m = 1 the 3^D cells are searched whole: cutting their corners cost
-// more than it saved.
+// With m = 1 the 3^D cells are searched whole (cutting their corners cost
+// more than it saved), over a copy of the coordinates in cell order, so that
+// the distances to a row's candidates vectorise.
 //
 // A point outside the box is an error (InvalidArgument naming the point),
 // never silently dropped or clamped into an edge cell.
@@ -101,6 +102,7 @@ class CellList {
     if (n >= std::numeric_limits<Index>::max()) throw InvalidArgument("CellList: too many points for 32-bit indices");
     cell_of_.resize(n);
     sorted_.resize(n);
+    rank_.resize(m_ == 1 ? n : 0);
     std::ptrdiff_t bad = -1;
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
@@ -124,7 +126,15 @@ class CellList {
     for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
     for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c) cell_start_[c + 1] += cell_start_[c];
     cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) sorted_[cursor_[cell_of_[i]]++] = static_cast<Index>(i);
+    if (m_ == 1) {  // where each particle stands: its own place in its stencil (neighbor_list)
+      for (std::size_t i = 0; i < n; ++i) {
+        const Index k = cursor_[cell_of_[i]]++;
+        sorted_[k] = static_cast<Index>(i);
+        rank_[i] = k;
+      }
+    } else {
+      for (std::size_t i = 0; i < n; ++i) sorted_[cursor_[cell_of_[i]]++] = static_cast<Index>(i);
+    }
   }
 
   /// Particle indices ordered by cell (row-major, x fastest): a permutation
@@ -176,6 +186,16 @@ class CellList {
     // beyond the parts; counts that grow past it, a little at a time, get
     // new storage with room again (the old freed first), not the doubling
     // of std::vector.
+    // With one cell per radius (m = 1) the candidates' coordinates are
+    // first copied in cell order, one array per axis (D values a particle
+    // more held): a stencil row is then three cells of contiguous
+    // coordinates, whose distances the compiler vectorises (10^6 points of
+    // the benchmark's lattice at 2.1 l0, one thread: build and list in
+    // 0.82-0.84 of the time in 3D, 0.97 in 2D). The cut rows of m >= 2 are
+    // too short for it to pay (1.1 times the time in 3D at 3.1 l0, 1.45 in
+    // 2D at 3.5 l0), so they test each candidate's distance as it comes.
+    const bool by_cell = m_ == 1;
+    by_cell_.resize(by_cell ? static_cast<std::size_t>(D) * n : 0);
     bool overflow = false, spilled = false;
 #pragma omp parallel num_threads(threads)
     {
@@ -184,6 +204,13 @@ class CellList {
       t = omp_get_thread_num();
       nt = omp_get_num_threads();
 #endif
+      if (by_cell) {
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k)
+          for (int d = 0; d < D; ++d)
+            by_cell_[static_cast<std::size_t>(d) * n + static_cast<std::size_t>(k)] =
+                x(d, static_cast<Eigen::Index>(sorted_[static_cast<std::size_t>(k)]));
+      }
       const auto first = [&](int k) { return n * static_cast<std::size_t>(k) / static_cast<std::size_t>(nt); };
 #pragma omp single
       {
@@ -191,7 +218,7 @@ class CellList {
         for (int k = 0; k < nt; ++k) {
           const std::size_t cap = nt == 1 || !previous
                                       ? 0
-                                      : (out.offset[first(k + 1)] - out.offset[first(k)]) * 17 / 16 + 4096;
+                                      : with_room(out.offset[first(k + 1)] - out.offset[first(k)]) + slack;
           part_[std::size_t(k)] = {start, cap, 0, 0};
           start += cap;
         }
@@ -218,7 +245,7 @@ class CellList {
       bool in_spill = false;
       auto make_room = [&](std::size_t len) {  // rare: the list grows or the part is full
         if (t == 0 && grow) {
-          out.index.resize(used + len + 4096);
+          out.index.resize(used + len + slack);
           base = out.index.data();
           cap = out.index.size();
           return;
@@ -228,24 +255,31 @@ class CellList {
           done = used;
           used = 0;
         }
-        if (spill.size() < used + len) spill.resize(used + len + 4096);
+        if (spill.size() < used + len) spill.resize(used + len + slack);
         base = spill.data();
         cap = spill.size();
       };
       for (std::size_t i = b; i < e; ++i) {
         const Point xi = x.col(static_cast<Eigen::Index>(i));
         const std::size_t before = done + used;
-        for_each_range(xi, cell_of_[i], r2, [&](Index rb, Index re_) {
-          if (used + static_cast<std::size_t>(re_ - rb) > cap) make_room(static_cast<std::size_t>(re_ - rb));
-          // Branch-free filter: every candidate is written, the cursor only
-          // advances for a real neighbour (half the time of a branch per pair).
-          Index* out_ptr = base;
-          for (Index k = rb; k < re_; ++k) {
-            const Index j = sorted_[k];
-            out_ptr[used] = j;
-            used += static_cast<std::size_t>(((x.col(j) - xi).squaredNorm() < r2) & (j != i));
-          }
-        });
+        if (by_cell) {
+          std::size_t candidates = 0;
+          whole_stencil(cell_of_[i], [&](Index rb, Index re_) { candidates += re_ - rb; });
+          if (used + candidates > cap) make_room(candidates);
+          used = within_by_cell(xi, cell_of_[i], rank_[i], r2, base, used);
+        } else {
+          for_each_range(xi, cell_of_[i], r2, [&](Index rb, Index re_) {
+            if (used + static_cast<std::size_t>(re_ - rb) > cap) make_room(static_cast<std::size_t>(re_ - rb));
+            // Branch-free filter: every candidate is written, the cursor only
+            // advances for a real neighbour (half the time of a branch per pair).
+            Index* out_ptr = base;
+            for (Index k = rb; k < re_; ++k) {
+              const Index j = sorted_[k];
+              out_ptr[used] = j;
+              used += static_cast<std::size_t>(((x.col(j) - xi).squaredNorm() < r2) & (j != i));
+            }
+          });
+        }
         out.offset[i + 1] = static_cast<Index>(done + used - before);  // count for now
       }
       mine.used = in_spill ? done : used;
@@ -266,7 +300,7 @@ class CellList {
             // Room for the next list's parts (the margins), and 1/16 more,
             // so that the next lists need no allocation.
             std::vector<Index> merged;
-            merged.reserve(with_room(total + total / 16 + 4096 * static_cast<std::size_t>(nt)));
+            merged.reserve(with_room(with_room(total) + slack * static_cast<std::size_t>(nt)));
             merged.resize(total);
             for (int k = 0; k < nt; ++k) {
               const Part& p = part_[std::size_t(k)];
@@ -346,7 +380,7 @@ class CellList {
   // One cell per radius: the 3^D cells around c, whole (one range per row;
   // cutting the corners costs more than the candidates it saves, measured).
   template <class F>
-  void whole_stencil(Index c, F& f) const {
+  void whole_stencil(Index c, F&& f) const {
     const auto cc = coordinates(c);
     const Index x_lo = cc[0] > 0 ? cc[0] - 1 : 0, x_hi = std::min<Index>(cc[0] + 1, dims_[0] - 1);
     const Index y_lo = cc[1] > 0 ? cc[1] - 1 : 0, y_hi = std::min<Index>(cc[1] + 1, dims_[1] - 1);
@@ -370,15 +404,64 @@ class CellList {
     return cc;
   }
 
+  // The neighbours of the particle at xi, in cell c and at `self` in
+  // cell_order(), written to out from position `used` on (room for all the
+  // candidates of its stencil); returns the new position. Row by row, in
+  // chunks: the squared distances from the coordinates in cell order, in a
+  // loop the compiler vectorises (x, y, z summed in that order, as
+  // squaredNorm does), then a branch-free filter: every candidate is
+  // written, the cursor only advances for a real neighbour (half the time
+  // of a branch per pair). Out of line: inlined, it made the m >= 2 search
+  // of neighbor_list 1.02-1.04 times slower (GCC 12).
+  [[gnu::noinline]] std::size_t within_by_cell(const Point& xi, Index c, Index self, S r2, Index* out,
+                                               std::size_t used) const noexcept {
+    const auto n = sorted_.size();
+    std::array<S, chunk> d2;
+    whole_stencil(c, [&](Index rb, Index re_) {
+      for (Index from = rb; from < re_; from += Index(chunk)) {
+        const std::size_t m = std::min<std::size_t>(chunk, re_ - from);
+        std::array<const S*, D> at;
+        for (int d = 0; d < D; ++d) at[std::size_t(d)] = by_cell_.data() + std::size_t(d) * n + from;
+        for (std::size_t k = 0; k < m; ++k) {
+          S s = 0;
+          for (int d = 0; d < D; ++d) {
+            const S dx = at[std::size_t(d)][k] - xi[d];
+            s += dx * dx;
+          }
+          d2[k] = s;
+        }
+        if (self >= from && self - from < m) d2[self - from] = r2;  // not its own neighbour
+        used = keep_within(sorted_.data() + from, d2.data(), m, r2, out, used);
+      }
+    });
+    return used;
+  }
+
+  // The filter of within_by_cell, out of line: inlined, GCC 12 kept the
+  // cursor in memory, a store and a load per candidate (the 3D list at
+  // 2.1 l0 in 0.95 of the old time instead of 0.84).
+  [[gnu::noinline]] static std::size_t keep_within(const Index* j, const S* d2, std::size_t m, S r2, Index* out,
+                                                   std::size_t used) noexcept {
+    for (std::size_t k = 0; k < m; ++k) {
+      out[used] = j[k];
+      used += static_cast<std::size_t>(d2[k] < r2);
+    }
+    return used;
+  }
+
   // Capacity for a list of `entries`, with 1/16 to grow into.
   static constexpr std::size_t with_room(std::size_t entries) noexcept { return entries + entries / 16; }
+  static constexpr std::size_t slack = 4096;  // entries a part, or storage that grows, gets beyond that
 
   static constexpr int max_subdivisions = 4;
+  static constexpr int chunk = 64;  // candidates whose distances are computed at once
   Point lo_, hi_;
   int m_;
   S search_, h_, inv_h_, margin_;
   std::array<Index, D> dims_{};
   std::vector<Index> cell_start_, cursor_, cell_of_, sorted_;
+  std::vector<Index> rank_;  // rank_[i]: where particle i stands in sorted_
+  std::vector<S> by_cell_;   // D arrays of n: the coordinates in cell order
   // A thread's part of the list being written: where it starts in the
   // list's storage, how many entries it may take there, how many it took,
   // and how many went to the thread's spill buffer after it filled.
