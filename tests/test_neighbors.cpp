@@ -247,11 +247,18 @@ TEMPLATE_TEST_CASE_SIG("one list reused: the same list on 1, 2, 3 and 5 threads 
     mps::neighbors::CellList<D> cells(lo, hi, radius);
     NeighborList reused;
     int step = 0;
+    std::size_t last = 0;
     for (std::size_t k : {0, 1, 2, 3, 4, 4, 0, 4}) {
       INFO("list " << step++ << ": points squeezed by " << scales[k]);
       cells.build(sets[k]);
       omp_set_num_threads(nt);
       cells.neighbor_list(sets[k], radius, reused);
+      // Storage that grows gets a little room (1/16 and a few thousand
+      // entries a part), not the doubling of std::vector (up to 2x the
+      // entries here); one thread grows its first list by std::vector's
+      // own means.
+      if (nt > 1 && reused.pairs() >= last) CHECK(reused.index.capacity() < reused.pairs() * 3 / 2);
+      last = reused.pairs();
       omp_set_num_threads(1);
       NeighborList fresh;
       cells.neighbor_list(sets[k], radius, fresh);

@@ -558,15 +558,17 @@ if "kleefsman" in only:
     side = "3D dam break against a box (Kleefsman et al. 2005, SPHERIC Test 2)"
     ref_h, ref_p = mpsval.data("kleefsman_2005_heights.csv"), mpsval.data("kleefsman_2005_pressures.csv")
 
-    def onset(t, p, level=1000.0, after=0.0):
-        hit = (p > level) & (t >= after)
+    def first_time(t, hit):
+        # The first sample time at which `hit` holds (nan if it never does).
         return float(t[np.argmax(hit)]) if hit.any() else float("nan")
+
+    def onset(t, p, level=1000.0, after=0.0):
+        return first_time(t, (p > level) & (t >= after))
 
     def fall(t, h, drop=0.01):
         # First time the height reads `drop` below its start, the mean over
         # t <= 20 ms (the measured H4 swings by +-4 mm in that time).
-        hit = h < h[t <= 0.02].mean() - drop
-        return float(t[np.argmax(hit)]) if hit.any() else float("nan")
+        return first_time(t, h < h[t <= 0.02].mean() - drop)
 
     def window(t, p, a, b):
         sel = (t >= a) & (t <= b)

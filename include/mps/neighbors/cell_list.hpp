@@ -126,14 +126,11 @@ class CellList {
     for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
     for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c) cell_start_[c + 1] += cell_start_[c];
     cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
-    if (m_ == 1) {  // where each particle stands: its own place in its stencil (neighbor_list)
-      for (std::size_t i = 0; i < n; ++i) {
-        const Index k = cursor_[cell_of_[i]]++;
-        sorted_[k] = static_cast<Index>(i);
-        rank_[i] = k;
-      }
-    } else {
-      for (std::size_t i = 0; i < n; ++i) sorted_[cursor_[cell_of_[i]]++] = static_cast<Index>(i);
+    const bool ranked = m_ == 1;  // where each particle stands: its own place in its stencil (neighbor_list)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Index k = cursor_[cell_of_[i]]++;
+      sorted_[k] = static_cast<Index>(i);
+      if (ranked) rank_[i] = k;
     }
   }
 
@@ -263,10 +260,9 @@ class CellList {
         const Point xi = x.col(static_cast<Eigen::Index>(i));
         const std::size_t before = done + used;
         if (by_cell) {
-          std::size_t candidates = 0;
-          whole_stencil(cell_of_[i], [&](Index rb, Index re_) { candidates += re_ - rb; });
-          if (used + candidates > cap) make_room(candidates);
-          used = within_by_cell(xi, cell_of_[i], rank_[i], r2, base, used);
+          const Stencil st = stencil(cell_of_[i]);
+          if (used + st.candidates > cap) make_room(st.candidates);
+          used = within_by_cell(xi, st, rank_[i], r2, base, used);
         } else {
           for_each_range(xi, cell_of_[i], r2, [&](Index rb, Index re_) {
             if (used + static_cast<std::size_t>(re_ - rb) > cap) make_room(static_cast<std::size_t>(re_ - rb));
@@ -394,6 +390,22 @@ class CellList {
     }
   }
 
+  // The rows of whole_stencil(c), as ranges of cell_order(), and how many
+  // candidates they hold: walked once, for the room check and the search.
+  struct Stencil {
+    std::array<std::array<Index, 2>, D == 2 ? 3 : 9> rows;
+    int count = 0;
+    std::size_t candidates = 0;
+  };
+  [[nodiscard]] Stencil stencil(Index c) const {
+    Stencil st;
+    whole_stencil(c, [&](Index rb, Index re_) {
+      st.rows[std::size_t(st.count++)] = {rb, re_};
+      st.candidates += re_ - rb;
+    });
+    return st;
+  }
+
   // The cell's coordinates along each axis (row-major, x fastest).
   [[nodiscard]] std::array<Index, D> coordinates(Index c) const noexcept {
     std::array<Index, D> cc;
@@ -404,20 +416,21 @@ class CellList {
     return cc;
   }
 
-  // The neighbours of the particle at xi, in cell c and at `self` in
-  // cell_order(), written to out from position `used` on (room for all the
-  // candidates of its stencil); returns the new position. Row by row, in
+  // The neighbours of the particle at xi, at `self` in cell_order(), among
+  // the candidates of its cell's stencil `st`, written to out from position
+  // `used` on (room for all of them); returns the new position. Row by row, in
   // chunks: the squared distances from the coordinates in cell order, in a
   // loop the compiler vectorises (x, y, z summed in that order, as
   // squaredNorm does), then a branch-free filter: every candidate is
   // written, the cursor only advances for a real neighbour (half the time
   // of a branch per pair). Out of line: inlined, it made the m >= 2 search
   // of neighbor_list 1.02-1.04 times slower (GCC 12).
-  [[gnu::noinline]] std::size_t within_by_cell(const Point& xi, Index c, Index self, S r2, Index* out,
+  [[gnu::noinline]] std::size_t within_by_cell(const Point& xi, const Stencil& st, Index self, S r2, Index* out,
                                                std::size_t used) const noexcept {
     const auto n = sorted_.size();
     std::array<S, chunk> d2;
-    whole_stencil(c, [&](Index rb, Index re_) {
+    for (int row = 0; row < st.count; ++row) {
+      const auto [rb, re_] = st.rows[std::size_t(row)];
       for (Index from = rb; from < re_; from += Index(chunk)) {
         const std::size_t m = std::min<std::size_t>(chunk, re_ - from);
         std::array<const S*, D> at;
@@ -433,7 +446,7 @@ class CellList {
         if (self >= from && self - from < m) d2[self - from] = r2;  // not its own neighbour
         used = keep_within(sorted_.data() + from, d2.data(), m, r2, out, used);
       }
-    });
+    }
     return used;
   }
 
