@@ -39,9 +39,10 @@
 // limit.
 //
 // delta = 0.5, above the 0.1 usual in delta-SPH: the diffusion is what damps
-// the pressure noise left at the wall (50-400 Hz at l0 = 0.01 m; at 0.005 m
-// mostly 25-100 Hz, which it damps less, so the noise falls little:
-// 0.028 rho g H). Measured with the exact rate at l0 = 0.01 m (Zhou P1 face noise,
+// the pressure noise left at the wall (50-500 Hz at l0 = 0.01 m, 0.028 rho g H;
+// at 0.005 m mostly 50-100 Hz, a frequency that scales with c0, which a
+// diffusion of strength delta h c0 damps less as h falls: 0.040 rho g H).
+// Measured with the exact rate at l0 = 0.01 m (Zhou P1 face noise,
 // Martin & Moyce n^2 = 2 at a/40 Z / H error, still-water bed-pressure std):
 // delta = 0.1: 0.056, 10.5 % / 1.4 %, 0.9 % rho g H; 0.3: 0.035, 10.2 % /
 // 1.3 %, 0.5 %; 0.5: 0.031, 10.3 % / 1.5 %, 0.3 %; 0.7: 0.029, 10.1 % /
