@@ -142,6 +142,64 @@ TEST_CASE("delta-WC-MPS: the continuity rate is the time derivative of the numbe
   CHECK(worst_div > 0.1 * largest);
 }
 
+TEST_CASE("delta-WC-MPS: the step bound is the diffusion's decay rate of the checkerboard mode", "[pressure][delta]") {
+  // Without gravity the tank starts at n = n0; a checkerboard perturbation
+  // eps (-1)^(i + j) of n decays, at particles whose whole support is fluid,
+  // at the rate mu = 2 / max_time_step (the lattice's largest, see
+  // kernels::lattice_checkerboard_weight): D_i = -mu (n_i - n0).
+  const double l0 = 0.02, eps = 1e-7;
+  auto prm = still_params(l0);
+  prm.gravity.setZero();
+  prm.eos.sound_speed = 20;  // (the case derives c0 from the fall height)
+  auto sim = still_tank(prm);
+  auto& s = sim.state();
+  auto& P = s.particles;
+  const double n0 = s.reference.n0, re = s.kernel.radius();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != mps::Kind::Fluid) continue;
+    const auto k = Eigen::Index(i);
+    const long parity = std::lround(P.x(0, k) / l0 - 0.5) + std::lround(P.x(1, k) / l0 - 0.5);
+    P.n[k] = n0 * (1 + (parity % 2 == 0 ? eps : -eps));
+  }
+  const double mu = 2 / s.pressure.max_time_step(s);
+  std::size_t interior = 0;
+  double worst = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const auto k = Eigen::Index(i);
+    if (P.kind[i] != mps::Kind::Fluid || P.x(0, k) < re || P.x(0, k) > kWidth - re || P.x(1, k) < re ||
+        P.x(1, k) > kH - re)
+      continue;
+    ++interior;
+    worst = std::max(worst, std::abs(s.pressure.diffusion(s, i) / (-(P.n[k] - n0)) / mu - 1));
+  }
+  INFO(interior << " interior particles, mu = " << mu << " 1/s, worst relative deviation " << worst);
+  CHECK(interior > 50);
+  CHECK(worst <= 1e-6);  // the Tait law's curvature (~ gamma eps = 7e-7, mostly cancelling) and round-off
+}
+
+TEST_CASE("delta-WC-MPS: the time step keeps the explicit diffusion stable", "[pressure][delta]") {
+  const double l0 = 0.02;
+  auto prm = still_params(l0);
+  prm.eos.sound_speed = 20;
+  auto sim = still_tank(prm);
+  const auto& s = sim.state();
+  const double cfl = prm.integrator.courant * l0 / 20;
+  // The defaults (delta C re / l0 = 0.93 against 1.46 in 2D): the sound speed's step.
+  CHECK(s.pressure.max_time_step(s) > cfl);
+  CHECK(sim.integrator().time_step(s) == Approx(cfl));
+  // delta = 2 at C = 0.4 (2.48): the diffusion's bound, 1.46 / 2.48 of C l0 / c0.
+  auto fast = prm;
+  fast.pressure.delta = 2;
+  fast.integrator.courant = 0.4;
+  auto sim2 = still_tank(fast);
+  const auto& s2 = sim2.state();
+  CHECK(s2.pressure.max_time_step(s2) == Approx(0.4 * l0 / 20 * 1.459 / 2.48).epsilon(2e-3));
+  CHECK(sim2.integrator().time_step(s2) == Approx(s2.pressure.max_time_step(s2)));
+  fast.pressure.delta = 0;  // no diffusion, no bound
+  auto sim3 = still_tank(fast);
+  CHECK(std::isinf(sim3.state().pressure.max_time_step(sim3.state())));
+}
+
 TEST_CASE("fluid-extrapolated walls: every solid particle reads rho0 g x its depth under still water",
           "[boundary][delta]") {
   auto sim = still_tank(still_params(0.02));

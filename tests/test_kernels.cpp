@@ -2,6 +2,7 @@
 // Nodoushan et al. 2015, eq. 3, 4, 10, 11).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -108,5 +109,41 @@ TEMPLATE_TEST_CASE("integral n0 and lambda match the closed forms", "[kernels]",
     CHECK(r2.lambda == Approx(cubic ? re * re / 7 : re * re / 6).epsilon(1e-12));
     CHECK(r3.n0 == Approx(cubic ? pi * std::pow(ratio, 3) / 15 : 2 * pi * std::pow(ratio, 3) / 3).epsilon(1e-12));
     CHECK(r3.lambda == Approx(cubic ? 3 * re * re / 14 : 3 * re * re / 10).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("the checkerboard carries the lattice's largest MPS Laplacian eigenvalue (cubic kernel)", "[kernels]") {
+  // mu(k) = sum_j w_j (1 - cos k.r_j) over the lattice neighbours, by brute
+  // force on a grid of wavenumbers k in [0, pi/l0]^D (both ends included):
+  // the checkerboard's 2 W_odd is mu(pi, ..., pi) and, to 0.1 %, the largest.
+  for (const double ratio : {2.1, 2.5, 3.1, 4.0}) {
+    const Cubic<double> w(ratio);
+    for (const int dim : {2, 3}) {
+      const double w_odd = dim == 2 ? mps::kernels::lattice_checkerboard_weight<2>(w, 1.0)
+                                    : mps::kernels::lattice_checkerboard_weight<3>(w, 1.0);
+      std::vector<std::pair<std::vector<double>, double>> points;  // (k vector, weight)
+      const int m = int(std::ceil(ratio));
+      for (int a = -m; a <= m; ++a)
+        for (int b = -m; b <= m; ++b)
+          for (int c = (dim == 3 ? -m : 0); c <= (dim == 3 ? m : 0); ++c) {
+            const double r = std::sqrt(double(a * a + b * b + c * c));
+            if (r > 0 && r < ratio) points.push_back({{double(a), double(b), double(c)}, formula(w, r, ratio)});
+          }
+      const int steps = dim == 2 ? 60 : 18;
+      double largest = 0, at_pi = 0;
+      for (int i = 0; i <= steps; ++i)
+        for (int j = 0; j <= steps; ++j)
+          for (int l = 0; l <= (dim == 3 ? steps : 0); ++l) {
+            const double k[3] = {std::numbers::pi * i / steps, std::numbers::pi * j / steps,
+                                 std::numbers::pi * l / steps};
+            double mu = 0;
+            for (const auto& [x, wj] : points) mu += wj * (1 - std::cos(k[0] * x[0] + k[1] * x[1] + k[2] * x[2]));
+            largest = std::max(largest, mu);
+            if (i == steps && j == steps && (dim == 2 || l == steps)) at_pi = mu;
+          }
+      INFO("re = " << ratio << " l0, " << dim << "D: 2 W_odd = " << 2 * w_odd << ", largest mu = " << largest);
+      CHECK(at_pi == Approx(2 * w_odd).epsilon(1e-12));
+      CHECK(largest <= 2 * w_odd * (1 + 1e-3));
+    }
   }
 }

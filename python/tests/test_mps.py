@@ -35,7 +35,7 @@ def test_parameters_name_every_component_setting():
                        match="scheme 'delta' is not available; this module has: wc-mps, delta-wc-mps, implicit-mps"):
         mps.Parameters("delta")
     d = mps.Parameters("delta-wc-mps")
-    assert d["pressure.delta"] == pytest.approx(0.5) and d["integrator.artificial_viscosity_alpha"] == pytest.approx(0.02)
+    assert d["pressure.delta"] == pytest.approx(1.5) and d["integrator.artificial_viscosity_alpha"] == pytest.approx(0.02)
     q = mps.Parameters("implicit-mps")
     assert q.scheme == "implicit-mps" and "pressure.relaxation" in q.keys()
 

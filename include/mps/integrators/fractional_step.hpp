@@ -24,9 +24,11 @@
 // speed (eq. 21 for c = c0), dt <= viscous_number l0^2 / nu_max, and
 // dt <= C sqrt(l0 / |g|), the time a particle at rest needs to fall about l0
 // (binding only for a scheme with no sound speed, whose first steps have no
-// velocity to go by). A step below min_dt_fraction x the reference step
-// C l0 / c_ref stops the run, c_ref = c, or without a sound speed the largest
-// of |u|max, the case's expected speed and sqrt(|g| l0).
+// velocity to go by), and dt <= the pressure scheme's max_time_step(s) where
+// it has one (the diffusive WC-MPS's explicit diffusion). A step below
+// min_dt_fraction x the reference step C l0 / c_ref stops the run, c_ref = c,
+// or without a sound speed the largest of |u|max, the case's expected speed
+// and sqrt(|g| l0).
 //
 // Every pass is one operator sum per particle (mps/operators), over the
 // neighbours the boundary component admits; each pass reads only the fields it
@@ -186,6 +188,7 @@ struct FractionalStep {
     if (g > 0) dt = std::min(dt, C * std::sqrt(l0 / g));
     const S nu = S(prm.viscosity) + artificial_kinematic_viscosity<St::D>(c, l0) + numax;
     if (nu > 0) dt = std::min(dt, S(prm.viscous_number) * l0 * l0 / nu);
+    if constexpr (requires { s.pressure.max_time_step(s); }) dt = std::min(dt, S(s.pressure.max_time_step(s)));
     if (!(dt >= S(prm.min_dt_fraction) * reference) || !std::isfinite(dt)) {
       std::ostringstream m;
       m << "time step collapsed: dt = " << dt << " s is below " << prm.min_dt_fraction << " x the reference step "

@@ -25,6 +25,18 @@ struct Reference {
   S lambda;  ///< Laplacian correction [m^2]
 };
 
+/// Calls f(k0, k1, k2) for every point of the D-dimensional regular lattice
+/// within m spacings per axis of the origin, the origin left out (k2 = 0 in 2D).
+template <int D, class F>
+  requires Dimension<D>
+void for_each_lattice_point(int m, F&& f) {
+  const int kz_lo = (D == 3) ? -m : 0, kz_hi = (D == 3) ? m : 0;
+  for (int k2 = kz_lo; k2 <= kz_hi; ++k2)
+    for (int k1 = -m; k1 <= m; ++k1)
+      for (int k0 = -m; k0 <= m; ++k0)
+        if (k0 != 0 || k1 != 0 || k2 != 0) f(k0, k1, k2);
+}
+
 /// Discrete n0 and lambda of a fully supported particle of the D-dimensional
 /// regular lattice of spacing l0.
 template <int D, kernels::Kernel K>
@@ -32,21 +44,34 @@ template <int D, kernels::Kernel K>
 [[nodiscard]] Reference<typename K::scalar> lattice_reference(const K& w, typename K::scalar l0) {
   using S = typename K::scalar;
   if (!(l0 > S(0))) throw InvalidArgument("lattice_reference: spacing l0 must be > 0 m");
-  const int m = static_cast<int>(std::ceil(w.radius() / l0));
   S sum_w = 0, sum_wr2 = 0;
-  int k[3] = {0, 0, 0};
-  const int kz_lo = (D == 3) ? -m : 0, kz_hi = (D == 3) ? m : 0;
-  for (k[2] = kz_lo; k[2] <= kz_hi; ++k[2])
-    for (k[1] = -m; k[1] <= m; ++k[1])
-      for (k[0] = -m; k[0] <= m; ++k[0]) {
-        const int k2 = k[0] * k[0] + k[1] * k[1] + k[2] * k[2];
-        if (k2 == 0) continue;
-        const S r = l0 * std::sqrt(static_cast<S>(k2));
-        const S wr = w(r);
-        sum_w += wr;
-        sum_wr2 += wr * r * r;
-      }
+  for_each_lattice_point<D>(static_cast<int>(std::ceil(w.radius() / l0)), [&](int k0, int k1, int k2) {
+    const S r = l0 * std::sqrt(static_cast<S>(k0 * k0 + k1 * k1 + k2 * k2));
+    const S wr = w(r);
+    sum_w += wr;
+    sum_wr2 += wr * r * r;
+  });
   return {sum_w, sum_wr2 / sum_w};
+}
+
+/// sum_j w_j over the lattice neighbours of odd parity (k0 + k1 + k2 odd):
+/// a field alternating in sign from one lattice point to the next (the
+/// checkerboard, wavenumber pi / l0 on every axis) has, under the MPS
+/// Laplacian (Koshizuka & Oka 1996, eq. 10), the eigenvalue
+/// -2d/(lambda n0) * 2 * this sum, the shortest wave's and, for the cubic
+/// kernel at re = 2.1-4 l0, the largest in magnitude of every wavenumber's
+/// (to 0.05 %, at re = 2.5 l0 in 3D; checked on a grid of wavenumbers): what
+/// bounds an explicit diffusion step.
+template <int D, kernels::Kernel K>
+  requires Dimension<D>
+[[nodiscard]] typename K::scalar lattice_checkerboard_weight(const K& w, typename K::scalar l0) {
+  using S = typename K::scalar;
+  if (!(l0 > S(0))) throw InvalidArgument("lattice_checkerboard_weight: spacing l0 must be > 0 m");
+  S sum = 0;
+  for_each_lattice_point<D>(static_cast<int>(std::ceil(w.radius() / l0)), [&](int k0, int k1, int k2) {
+    if ((k0 + k1 + k2) % 2 != 0) sum += w(l0 * std::sqrt(static_cast<S>(k0 * k0 + k1 * k1 + k2 * k2)));
+  });
+  return sum;
 }
 
 namespace detail {

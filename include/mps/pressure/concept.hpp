@@ -39,7 +39,10 @@ namespace mps::pressure {
 ///  - `update(s, dt)`: P.n and P.p of every fluid particle at the predicted
 ///    positions and velocities (and of the solid kinds it solves for),
 ///  - `solves(kind)` (static, constexpr): whether update() sets the pressure
-///    of particles of that kind; the boundary sets the others.
+///    of particles of that kind; the boundary sets the others,
+///  - optionally `max_time_step(s)` [s]: the largest step the scheme's own
+///    explicit terms allow (the diffusive WC-MPS's diffusion); the
+///    integrator's step is at most that.
 template <class P, class St>
 concept PressureScheme = requires(P& p, const P& cp, St& s, const St& cs, typename St::S dt, Kind k) {
   { P::solves(k) } -> std::convertible_to<bool>;

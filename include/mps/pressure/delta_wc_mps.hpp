@@ -38,15 +38,23 @@
 // so D_i ~ delta h c0 lap(n - n_hydrostatic), the delta-SPH term's continuum
 // limit.
 //
-// delta = 0.5, above the 0.1 usual in delta-SPH: the diffusion is what damps
-// the pressure noise left at the wall (50-500 Hz at l0 = 0.01 m, 0.028 rho g H;
-// at 0.005 m mostly 50-100 Hz, a frequency that scales with c0, which a
-// diffusion of strength delta h c0 damps less as h falls: 0.040 rho g H).
-// Measured with the exact rate at l0 = 0.01 m (Zhou P1 face noise,
-// Martin & Moyce n^2 = 2 at a/40 Z / H error, still-water bed-pressure std):
-// delta = 0.1: 0.056, 10.5 % / 1.4 %, 0.9 % rho g H; 0.3: 0.035, 10.2 % /
-// 1.3 %, 0.5 %; 0.5: 0.031, 10.3 % / 1.5 %, 0.3 %; 0.7: 0.029, 10.1 % /
-// 3.8 % (the collapsing column's height diffused), 0.3 %.
+// delta = 1.5, above the 0.1 usual in delta-SPH: the diffusion is what damps
+// the pressure noise left at the wall, an acoustic oscillation of the water
+// against it (at l0 = 0.005 m mostly 50-100 Hz, a frequency that scales with
+// c0), which a diffusion of strength delta h c0 damps less as h falls.
+// Measured with the exact rate on one build (Zhou P1 face noise / rho g H at
+// l0 = 0.01 and 0.005 m; Martin & Moyce n^2 = 2 at a/40, Z / H error;
+// still-water bed-pressure std / rho g H at l0 = 0.01 m; Zhou H2 RMS error
+// to 1.3 s at 0.01 m):
+//   delta = 0.5: 0.028, 0.040; 10.3 % / 1.5 %; 0.29 %; 0.032 m
+//   delta = 1.0: 0.027, 0.014; 10.3 % / 1.6 %; 0.09 %; 0.033 m
+//   delta = 1.5: 0.018, 0.013; 10.0 % / 1.6 %; 0.05 %; 0.033 m
+//   delta = 2.0: 0.018, -;     9.5 % / 1.5 %; 0.03 %; 0.034 m
+// (delta = 0.1 and 0.3 on an earlier build: noise 0.056 and 0.035 at 0.01 m,
+// still water 0.9 % and 0.5 %.) The noise stops falling above 1.5 while the
+// explicit diffusion's stable step shrinks towards the sound speed's:
+// max_time_step() bounds the step (delta C re / l0 <= 1.46 in 2D, 1.39 in 3D
+// for the cubic kernel at re = 3.1 l0; 0.93 with the defaults).
 //
 // Properties (tested):
 //  - On water at rest in the hydrostatic state p_j - p_i = rho0 g.(x_j - x_i)
@@ -85,6 +93,7 @@
 // through, and still water at l0 = 0.01 m is as quiet (std 0.6 % rho g H).
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string_view>
 #include <vector>
@@ -93,6 +102,7 @@
 #include "mps/core/error.hpp"
 #include "mps/core/parameter.hpp"
 #include "mps/kernels/concept.hpp"
+#include "mps/kernels/reference.hpp"
 #include "mps/operators/gradient.hpp"
 #include "mps/operators/laplacian.hpp"
 #include "mps/pressure/concept.hpp"
@@ -127,7 +137,7 @@ struct DeltaWcMps {
   static constexpr double recommended_shifting = 0.01;
 
   struct parameters {
-    double delta = 0.5;                   ///< diffusion coefficient delta [-]
+    double delta = 1.5;                   ///< diffusion coefficient delta [-]
     bool hydrostatic_correction = true;   ///< take the hydrostatic part out of the diffused pressure
     bool keep_negative_pressure = false;  ///< false: fluid p < 0 is set to 0
     bool surface_test = true;             ///< beta-test surface particles get p = 0 and n = n0
@@ -143,7 +153,9 @@ struct DeltaWcMps {
              .note = "false: -n times the MPS divergence (Koshizuka & Oka 1996)"},
         exact_rate);
       v(Spec{.key = "delta", .flag = "delta", .label = "density diffusion coefficient (delta)",
-             .note = "D = delta h c0 lap(n), h = re/2; 0 switches the diffusion off", .lo = 0, .hi = 1},
+             .note = "D = delta h c0 lap(n), h = re/2; 0 switches the diffusion off; the step is kept within the "
+                     "explicit diffusion's stable one",
+             .lo = 0, .hi = 2},
         delta);
       v(Spec{.key = "hydrostatic_correction", .flag = "hydrostatic-correction",
              .label = "diffuse only the non-hydrostatic part of the pressure"},
@@ -171,6 +183,25 @@ struct DeltaWcMps {
   template <class St>
   [[nodiscard]] typename St::S signal_speed(const St& s) const {
     return s.eos.sound_speed();
+  }
+
+  /// The largest step [s] the explicit diffusion allows: on the regular
+  /// lattice, linearised (p_j - p_i = (rho0 c0^2 / n0) (n_j - n_i)), the
+  /// diffusion multiplies the checkerboard mode of n by 1 - dt mu with
+  /// mu = delta h c0 2d/(lambda n0) 2 W_odd (kernels::lattice_checkerboard_weight),
+  /// the largest decay rate of any mode; forward Euler is stable for
+  /// dt mu <= 2. With dt = C l0 / c0 that is delta C re / l0 <= 1.46 in 2D,
+  /// 1.39 in 3D for the cubic kernel at re = 3.1 l0 (0.74 / 0.67 at 2.1 l0):
+  /// the defaults (0.93) stay below it, --courant 0.4 would not.
+  /// Infinite when delta = 0.
+  template <class St>
+  [[nodiscard]] typename St::S max_time_step(const St& s) const {
+    using S = typename St::S;
+    if (!(prm.delta > 0)) return std::numeric_limits<S>::infinity();
+    const S c0 = s.eos.sound_speed();
+    const S mu = diffusion_scale(s) * (s.eos.density() * c0 * c0 / s.reference.n0) * S(2) *
+                 kernels::lattice_checkerboard_weight<St::D>(s.kernel, s.params.spacing);
+    return S(2) / mu;
   }
 
   /// n = n0 EOS^-1(p) for the fluid's initial pressure; then p from that n.
