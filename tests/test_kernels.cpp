@@ -121,7 +121,7 @@ TEST_CASE("the checkerboard carries the lattice's largest MPS Laplacian eigenval
     for (const int dim : {2, 3}) {
       const double w_odd = dim == 2 ? mps::kernels::lattice_checkerboard_weight<2>(w, 1.0)
                                     : mps::kernels::lattice_checkerboard_weight<3>(w, 1.0);
-      std::vector<std::pair<std::vector<double>, double>> points;  // (k vector, weight)
+      std::vector<std::pair<std::vector<double>, double>> points;  // (lattice offset r_j / l0, w_j)
       const int m = int(std::ceil(ratio));
       for (int a = -m; a <= m; ++a)
         for (int b = -m; b <= m; ++b)

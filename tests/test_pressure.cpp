@@ -162,6 +162,64 @@ TEST_CASE("semi-implicit MPS: the compressibility is the equation of state's unl
   CHECK_THROWS_WITH(mps::pressure::SemiImplicit(bad), Catch::Contains("artificial compressibility (alpha) [1/Pa] = -1e-09"));
 }
 
+TEST_CASE("semi-implicit MPS: its artificial viscosity acts, with the equation of state's c0", "[pressure][implicit]") {
+  // The scheme has no signal speed, but its artificial viscosity is
+  // nu_art = alpha c0 l0 / (2 (D + 2)) with the equation of state's c0, as in
+  // WC-MPS: it enters the viscous step bound and damps the velocities (until
+  // 2026-12-18 it took the scheme's signal speed, 0, and alpha did nothing).
+  const mps::Parameters<Model> defaults;
+  CHECK(defaults.integrator.artificial_viscosity == mps::pressure::SemiImplicit::recommended_artificial_viscosity);
+  CHECK(defaults.integrator.shifting == mps::pressure::SemiImplicit::recommended_shifting);
+  CHECK(defaults.pressure.diffusion == 0.6);
+  const double l0 = 0.02, H = 0.3, U = 1;
+  auto shear = [&](double alpha, double courant = 0.01) {
+    const mps::geometry::DamBreak<double> tank{.tank_length = 0.4, .tank_height = 0.36, .column_length = 0.4,
+                                               .column_height = H};
+    mps::Parameters<Model> p;
+    p.spacing = l0;
+    p.integrator.artificial_viscosity = alpha;
+    p.integrator.courant = courant;  // 0.01: dt = C l0 / U, below the viscous bound with alpha = 1
+    auto particles = tank.prepare(p);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+      if (particles.kind[i] == mps::Kind::Fluid)
+        particles.u(0, Eigen::Index(i)) = U * std::sin(M_PI * particles.x(1, Eigen::Index(i)) / H);
+    return mps::Solver<Model>(std::move(particles), p);
+  };
+  auto still = shear(0), viscous = shear(1);
+  const double c0 = viscous.parameters().eos.sound_speed, nu_art = c0 * l0 / 8;
+  const double bound = 0.125 * l0 * l0 / (1e-6 + nu_art);
+  const double dt = still.integrator().time_step(still.state());
+  CHECK(dt == Approx(0.01 * l0 / U).epsilon(1e-3));
+  CHECK(viscous.integrator().time_step(viscous.state()) == Approx(dt));  // dt < bound: the same step
+  REQUIRE(dt < bound);
+  auto kinetic = [](const auto& sim) {
+    const auto& P = sim.particles();
+    double e = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] == mps::Kind::Fluid) e += P.u.col(Eigen::Index(i)).squaredNorm();
+    return e;
+  };
+  const double e0 = kinetic(still);
+  still.step();
+  viscous.step();
+  // The decay of sin(pi y / H) under nu_art in one step: 2 nu_art (pi/H)^2 dt
+  // of the kinetic energy (continuum, interior; the free surface's
+  // incomplete Laplacian and the pressure's response change it by a part).
+  const double expected = 2 * nu_art * (M_PI / H) * (M_PI / H) * dt;
+  const double extra = (kinetic(still) - kinetic(viscous)) / e0;
+  INFO("c0 = " << c0 << " m/s, nu_art = " << nu_art << " m^2/s, dt = " << dt << " s; kinetic energy lost to alpha "
+               << extra << ", continuum " << expected);
+  CHECK(extra > 0.5 * expected);
+  CHECK(extra < 2 * expected);
+  // At rest with C = 1 the fall over l0 (C sqrt(l0 / g)) allows 0.045 s; with
+  // alpha = 1 the viscous bound is the step.
+  for (const double alpha : {0.0, 1.0}) {
+    auto sim = shear(alpha, 1.0);
+    sim.state().particles.u.setZero();
+    CHECK(sim.integrator().time_step(sim.state()) == Approx(alpha > 0 ? bound : std::sqrt(l0 / 9.81)));
+  }
+}
+
 TEST_CASE("semi-implicit MPS: the density diffusion is zero for hydrostatic pressure, conserves, restarts exactly",
           "[pressure][implicit]") {
   // The pair term [p_j - p_i - rho0 g.r_ij] w_ij vanishes for p = rho0 g (H - y)

@@ -49,9 +49,11 @@ struct BasicSetup {
     mps::harness::add_parameter_flags(cli, implicit, true);
     auto* alpha = cli.get_option("--alpha");
     alpha->description(alpha->get_description() + " (default " + mps::exact(delta.integrator.artificial_viscosity) +
-                       " with --scheme delta-wc-mps)");
+                       " with --scheme delta-wc-mps, " + mps::exact(implicit.integrator.artificial_viscosity) +
+                       " with implicit-mps)");
     cli.parse_complete_callback([this, &cli] {
       if (scheme == "delta-wc-mps") mps::harness::adopt_defaults(cli, wc, mps::Parameters<DeltaModel>{});
+      if (scheme == "implicit-mps") mps::harness::adopt_defaults(cli, wc, mps::Parameters<ImplicitModel>{});
     });
   }
 

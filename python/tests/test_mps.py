@@ -38,6 +38,8 @@ def test_parameters_name_every_component_setting():
     assert d["pressure.delta"] == pytest.approx(1.5) and d["integrator.artificial_viscosity_alpha"] == pytest.approx(0.02)
     q = mps.Parameters("implicit-mps")
     assert q.scheme == "implicit-mps" and "pressure.relaxation" in q.keys()
+    assert q["pressure.diffusion"] == pytest.approx(0.6) and q["integrator.shifting"] == pytest.approx(0.05)
+    assert q["integrator.artificial_viscosity_alpha"] == pytest.approx(0.02)
 
 
 def test_the_semi_implicit_scheme_from_python():

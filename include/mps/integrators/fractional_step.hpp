@@ -15,8 +15,10 @@
 // nu_i <lap u>_i with nu_i = nu + nu_t,i over the neighbours the boundary
 // admits for the viscosity, plus an artificial viscosity nu_art over those it
 // admits for it (fluid only, for WallAndDummy), the continuum limit of
-// Monaghan's artificial viscosity, nu_art = alpha c l0 / (2 (D + 2)) with c the
-// pressure scheme's signal speed (Monaghan 2005, Rep. Prog. Phys. 68:1703).
+// Monaghan's artificial viscosity, nu_art = alpha c0 l0 / (2 (D + 2)) with c0 the
+// equation of state's sound speed (Monaghan 2005, Rep. Prog. Phys. 68:1703);
+// also for a scheme with no signal speed (semi-implicit MPS, whose fluid is
+// as compressible as the equation of state's; it recommends alpha = 0.02).
 // Without it the particle noise of WC-MPS grows without bound in still water
 // (measured: mean speed 0.09 m/s after 1 s in a 0.5 m tank at l0 = 0.02 m).
 //
@@ -186,7 +188,7 @@ struct FractionalStep {
     S dt = c > 0 ? reference : std::numeric_limits<S>::infinity();
     if (umax2 > 0) dt = std::min(dt, C * l0 / std::sqrt(umax2));
     if (g > 0) dt = std::min(dt, C * std::sqrt(l0 / g));
-    const S nu = S(prm.viscosity) + artificial_kinematic_viscosity<St::D>(c, l0) + numax;
+    const S nu = S(prm.viscosity) + artificial_kinematic_viscosity<St::D>(S(s.eos.sound_speed()), l0) + numax;
     if (nu > 0) dt = std::min(dt, S(prm.viscous_number) * l0 * l0 / nu);
     if constexpr (requires { s.pressure.max_time_step(s); }) dt = std::min(dt, S(s.pressure.max_time_step(s)));
     if (!(dt >= S(prm.min_dt_fraction) * reference) || !std::isfinite(dt)) {
@@ -224,7 +226,7 @@ struct FractionalStep {
     const S lap_scale = operators::laplacian_scale<D>(n0, s.reference.lambda);
     const Vec<D, S> g = s.params.gravity;
     const S nu0 = S(prm.viscosity);
-    const S nu_art = artificial_kinematic_viscosity<D>(S(s.pressure.signal_speed(s)), l0);
+    const S nu_art = artificial_kinematic_viscosity<D>(S(s.eos.sound_speed()), l0);
     const auto viscous = boundary::participants<B, Use::viscosity>(kind);
     const auto artificial = boundary::participants<B, Use::artificial_viscosity>(kind);
     const auto gradient = boundary::participants<B, Use::velocity_gradient>(kind);

@@ -193,14 +193,14 @@ struct DeltaWcMps {
   /// dt mu <= 2. With dt = C l0 / c0 that is delta C re / l0 <= 1.46 in 2D,
   /// 1.39 in 3D for the cubic kernel at re = 3.1 l0 (0.74 / 0.67 at 2.1 l0):
   /// the defaults (0.93) stay below it, --courant 0.4 would not.
-  /// Infinite when delta = 0.
+  /// Infinite when delta = 0. W_odd is computed once, by initialize().
   template <class St>
   [[nodiscard]] typename St::S max_time_step(const St& s) const {
     using S = typename St::S;
     if (!(prm.delta > 0)) return std::numeric_limits<S>::infinity();
-    const S c0 = s.eos.sound_speed();
-    const S mu = diffusion_scale(s) * (s.eos.density() * c0 * c0 / s.reference.n0) * S(2) *
-                 kernels::lattice_checkerboard_weight<St::D>(s.kernel, s.params.spacing);
+    const S h = s.kernel.radius() / S(2);
+    const S mu = S(prm.delta) * h * s.eos.sound_speed() *
+                 operators::laplacian_scale<St::D>(s.reference.n0, s.reference.lambda) * S(2) * S(checkerboard_);
     return S(2) / mu;
   }
 
@@ -208,6 +208,8 @@ struct DeltaWcMps {
   template <class St>
   void initialize(St& s) {
     using S = typename St::S;
+    // W_odd, a constant of the run (kernel and spacing), for max_time_step().
+    checkerboard_ = double(kernels::lattice_checkerboard_weight<St::D>(s.kernel, s.params.spacing));
     auto& P = s.particles;
     const S n0 = s.reference.n0;
     for (std::size_t i = 0; i < P.size(); ++i) {
@@ -323,6 +325,7 @@ struct DeltaWcMps {
 
   std::vector<double> rate_;            // dn/dt of this step [1/s] (workspace)
   std::vector<unsigned char> surface_;  // free-surface flags of this step (workspace)
+  double checkerboard_ = 0;             // W_odd of the lattice (set by initialize())
 };
 
 }  // namespace mps::pressure

@@ -39,12 +39,13 @@
 // must compress by about alpha p / gamma (1 % at a 0.5 m depth) to carry its
 // weight, so a tank at rest overshoots to ~1.3 rho g H in its first 0.05 s
 // before it settles (at 1e-9 the first step is hydrostatic). Tried in the
-// Zhou case and left off: the divergence replaced by the exact rate of the
-// number density, -(1/n0) dn/dt (Khayyer & Gotoh 2009's higher-order
-// source), noise 0.083 but the Martin & Moyce (n^2 = 2, a/40) front error
-// 9.4 % against 8.8 %; particle shifting A = 0.01, noise 0.050 and 9.6 %.
+// Zhou case (before the defaults of 2026-12-18, below): the divergence
+// replaced by the exact rate of the number density, -(1/n0) dn/dt (Khayyer
+// & Gotoh 2009's higher-order source), noise 0.083 but the Martin & Moyce
+// (n^2 = 2, a/40) front error 9.4 % against 8.8 %; particle shifting
+// A = 0.01 alone, noise 0.050 and 9.6 %.
 //
-// Density diffusion (diffusion = delta > 0, off by default): the number
+// Density diffusion (diffusion = delta > 0; 0.6 by default, below): the number
 // density in the source term is n*_i + dn_i, where the offset dn is state
 // (State::dn, saved in checkpoints) that follows each fluid particle and
 // grows by, after each solve,
@@ -68,10 +69,40 @@
 // 0.2: 0.043, 0.31, 0.037 m, 34 s). Martin & Moyce (n^2 = 2, a/40) Z / H error:
 // off 8.8 % / 3.3 %, delta = 0.6 9.2 % / 5.9 %, with A = 0.01 9.4 % / 5.2 %.
 // Still water (l0 = 0.02 m, delta = 0.6): bed-pressure std 0.11 % of rho g H
-// against 0.26 %, mean 0.6 % lower. What remains of the noise is 50-100 Hz;
-// the 0.03 is not reached, and the diffusion stays off by default.
-// Smoothing in space instead (the deviation replaced by half or all of its
-// kernel average over the unknowns, no memory): 0.079 and 0.11.
+// against 0.26 %, mean 0.6 % lower. Smoothing in space instead (the
+// deviation replaced by half or all of its kernel average over the unknowns,
+// no memory): 0.079 and 0.11. (Those runs had no artificial viscosity, below.)
+//
+// Defaults since 2026-12-18: delta = 0.6, with the artificial viscosity
+// alpha = 0.02 and particle shifting A = 0.05 that the scheme recommends to the
+// integrator (recommend()). Until then the integrator took its artificial
+// viscosity nu_art = alpha c l0 / (2 (D + 2)) with c the scheme's signal
+// speed, 0 here, so every run above had none whatever --alpha said; it now
+// takes the equation of state's c0. The shifting is per step, and this
+// scheme's steps are about 5 x WC-MPS's, so A = 0.05 is per unit time about
+// the diffusive WC-MPS's 0.01. Zhou (l0 = 0.01 m, C = 0.1, to 1.3 s, one run
+// each; P1 face noise, mean / rho g H, H1 / H2 RMS error):
+//   none of the three        0.083, 0.33, 0.025 / 0.037 m
+//   alpha 0.02 / 0.05 / 0.1  0.047 / 0.032 / 0.029, mean 0.31 / 0.27 / 0.21
+//   A = 0.05 / 0.1           0.053 / 0.063, mean 0.42
+//   A = 0.05, delta = 0.6    0.040, 0.37
+//   all three (default)      0.022, 0.33, 0.025 / 0.038 m
+//   alpha 0.05, A, delta     0.019, 0.31, 0.027 / 0.040 m
+// and the Martin & Moyce (n^2 = 2, a/40) Z / H error 8.4 % / 2.2 % with all
+// three (7.8 % / 2.0 % with alpha = 0.05; none: 8.8 % / 3.3 %): the
+// viscosity slows the front, shifting and diffusion no longer move it away
+// from the measurement. Tried and left: the corrected gradient (its P1 mean
+// 0.40 and H1 / H2 0.021 / 0.033 m are closer to the experiment, but the
+// noise 0.096 and the Martin & Moyce front 10.9 %); walls out of the
+// equation with a hydrostatic Neumann condition (each wall neighbour a ghost
+// at p_i + rho0 g.r_ij, the walls then extrapolated from the fluid): 0.12;
+// a collision distance of 0.4 / 0.75 / 0.85 l0: 0.12 / 0.075 / 0.067;
+// negative pressures kept: 0.21 at a mean of 0.07; a smaller step (C = 0.05)
+// with delta = 0.6 / 1.2: 0.059 / 0.064; nearly incompressible with the small
+// gamma of Tanaka & Masunaga (alpha = 1e-9 1/Pa, gamma = 0.01 / 0.05,
+// A = 0.05): 0.20 / 0.19. A softer fluid is quieter (alpha = 1e-5 1/Pa with
+// A = 0.01: 0.023) but compresses by about 10 % at a 0.5 m depth (c = 10 m/s
+// where the flow reaches 3.4 m/s), which the water levels would show.
 //
 // gamma = 0.5 by default: in still water (1 m x 0.5 m, l0 = 0.02 m, C = 0.1,
 // alpha = 1e-9 1/Pa) the bed pressure's standard deviation over t in [0.5, 1]
@@ -132,7 +163,7 @@ struct SemiImplicitParameters {
   /// of the model's equation of state
   double compressibility = std::numeric_limits<double>::quiet_NaN();
   /// delta [-]: density diffusion of the number-density offset (0: off)
-  double diffusion = 0;
+  double diffusion = 0.6;
   double tolerance = 1e-8;        ///< relative residual |A p - b| / |b| the solve must reach
   int max_iterations = 2000;      ///< conjugate-gradient iteration cap
   bool keep_negative_pressure = false;
@@ -167,6 +198,21 @@ class SemiImplicit {
   static constexpr std::string_view name =
       "semi-implicit MPS: pressure Poisson equation, mixed source (Koshizuka & Oka 1996; Tanaka & Masunaga 2010)";
   using parameters = SemiImplicitParameters;
+
+  /// The artificial viscosity this scheme recommends to the integrator (with
+  /// the equation of state's c0, as in WC-MPS).
+  static constexpr double recommended_artificial_viscosity = 0.02;
+  /// The particle shifting coefficient it recommends (per step: its steps are
+  /// about 5 x WC-MPS's, so per unit time about the diffusive WC-MPS's 0.01).
+  static constexpr double recommended_shifting = 0.05;
+
+  /// Defaults this scheme sets in the other slots of a model's parameters.
+  template <class Params>
+  static void recommend(Params& p) {
+    if constexpr (requires { p.integrator.artificial_viscosity; })
+      p.integrator.artificial_viscosity = recommended_artificial_viscosity;
+    if constexpr (requires { p.integrator.shifting; }) p.integrator.shifting = recommended_shifting;
+  }
 
   SemiImplicit() : SemiImplicit(parameters{}) {}
   explicit SemiImplicit(const parameters& p) : prm(p) { validate_fields(p, name); }
