@@ -70,6 +70,10 @@ function(mps_run_and_check name label out)
   set_tests_properties(${name}_check PROPERTIES FIXTURES_REQUIRED ${name} LABELS "${label}")
 endfunction()
 
+# The validation report's metrics on signals with known answers.
+add_test(NAME validation_metrics COMMAND ${Python3_EXECUTABLE} ${_val}/check_mpsval.py)
+set_tests_properties(validation_metrics PROPERTIES LABELS unit)
+
 mps_run_and_check(hydrostatic_vtu io hydrostatic_vtu
   RUN hydrostatic --dx 0.05 --depth 0.5 --end-time 0.05 --vtu-every 0.02
   CHECK ${_val}/check_vtu.py ${_out}/hydrostatic_vtu)

@@ -67,6 +67,33 @@ def moving_average(y, window):
     return np.convolve(y, np.ones(window) / window, mode="same")
 
 
+def first_crossing(t, y, level):
+    """The first time at which y reaches `level`, linearly interpolated
+    between samples (nan if it never does)."""
+    t, y = np.asarray(t, float), np.asarray(y, float)
+    up = np.nonzero(y >= level)[0]
+    if not len(up):
+        return float("nan")
+    k = int(up[0])
+    return float(t[k]) if k == 0 else float(t[k - 1] + (level - y[k - 1]) * (t[k] - t[k - 1]) / (y[k] - y[k - 1]))
+
+
+def zhou_first_passage(t, h, level=0.04, head=0.1):
+    """The dam-break front passing a gauge of the Zhou et al. (1999) tank:
+    (arrival, head height). The arrival is the first time h [m] reaches
+    `level` [m] (first_crossing; 0.04 m is about half of what both gauges
+    read behind the front, in the experiment as in the runs, and above the
+    thin film the experiment records before it), the head height the
+    maximum of h over the `head` [s] after it; both nan if h never reaches
+    `level`."""
+    t, h = np.asarray(t, float), np.asarray(h, float)
+    arrival = first_crossing(t, h, level)
+    if arrival != arrival:
+        return arrival, arrival
+    m = (t >= arrival) & (t <= arrival + head)
+    return arrival, float(h[m].max()) if m.any() else float("nan")
+
+
 def zhou_reflected_wave(t, h, after=1.0, level=0.2, until=2.2):
     """The wave reflected from the downstream wall of the Zhou et al. (1999)
     tank at a gauge: (arrival, height). The arrival is the first time after
@@ -79,9 +106,4 @@ def zhou_reflected_wave(t, h, after=1.0, level=0.2, until=2.2):
     t, h = t[m], h[m]
     if not len(t):
         return float("nan"), float("nan")
-    up = np.nonzero(h >= level)[0]
-    arrival = float("nan")
-    if len(up):
-        k = int(up[0])
-        arrival = float(t[k]) if k == 0 else float(t[k - 1] + (level - h[k - 1]) * (t[k] - t[k - 1]) / (h[k] - h[k - 1]))
-    return arrival, float(h.max())
+    return first_crossing(t, h, level), float(h.max())

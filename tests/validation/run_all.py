@@ -134,6 +134,27 @@ def reflected_wave_rows(side, label, p, r):
             "max of h over t in [1, 2.2] s (20 ms average); experiment %.3f m" % he)
 
 
+def first_passage_rows(side, label, p, r):
+    """The front's first passage at H1 and H2 against the experiment
+    (mpsval.zhou_first_passage: first h >= 0.04 m, and the head, the maximum
+    of h over the 0.1 s after it), the experiment on t = t_raw - 3.42 s, and
+    the gauges' RMS error behind the head, up to 1.3 s."""
+    for gname in ("H1", "H2"):
+        gd = mpsval.data("zhou_1999_gauge_%s.csv" % gname)
+        te, he = mpsval.zhou_first_passage(gd["t_s_raw"] - 3.42, gd["h_m"])
+        ts, hs = mpsval.zhou_first_passage(p["t_s"], p[gname + "_m"])
+        row(side, "%sZhou %s front arrival - experiment [s]" % (label, gname), ts - te, r,
+            "first h >= 0.04 m at %.3f s; experiment %.3f s" % (ts, te))
+        row(side, "%sZhou %s front head height [m]" % (label, gname), hs, r,
+            "max of h over the 0.1 s after the arrival; experiment %.3f m" % he)
+        t = gd["t_s_raw"] - 3.42
+        m = (t >= te + 0.1) & (t <= min(1.3, p["t_s"][-1]))
+        if m.any():
+            row(side, "%sZhou %s RMS behind the head [m]" % (label, gname),
+                mpsval.rms_error(p["t_s"], p[gname + "_m"], t[m], gd["h_m"][m]), r,
+                "t from the experiment's arrival + 0.1 s to 1.3 s")
+
+
 def zhou_rows(side, label, out, r):
     """The Zhou gauges before the reflected wave, the reflected wave (runs to
     2.2 s) and, for each P1 sensor, the noise, the mean, the first peak and
@@ -145,6 +166,15 @@ def zhou_rows(side, label, out, r):
         m = (t >= 0) & (t <= min(1.3, p["t_s"][-1]))
         row(side, "%s Zhou %s RMS error, t <= 1.3 s [m]" % (label, gname),
             mpsval.rms_error(p["t_s"], p[gname + "_m"], t[m], gd["h_m"][m]), r)
+        # The data's time origin is an estimate, +-0.03 s (Zhou et al. 1999
+        # give the recorder's clock): the same error at either end of it.
+        for origin in (3.39, 3.45):
+            t = gd["t_s_raw"] - origin
+            m = (t >= 0) & (t <= min(1.3, p["t_s"][-1]))
+            row(side, "%s Zhou %s RMS at t = t_raw - %.2f s, t <= 1.3 s [m]" % (label, gname, origin),
+                mpsval.rms_error(p["t_s"], p[gname + "_m"], t[m], gd["h_m"][m]), r,
+                "the time origin's uncertainty (3.42 +- 0.03 s)")
+    first_passage_rows(side, label + " ", p, r)
     reflected_wave_rows(side, label + " ", p, r)
     ts = p["t_s"] * math.sqrt(G / 0.6)
     dt_probe = float(np.median(np.diff(p["t_s"])))
@@ -345,6 +375,7 @@ if "zhou" in only:
             m = (t >= 0) & (t <= tsim[-1])
             row(case, "%s RMS error [m]" % gname, mpsval.rms_error(tsim, p[gname + "_m"], t[m], g["h_m"][m]), r,
                 "sqrt(mean (h_sim - h_exp)^2) over the recorded window, t = t_raw - 3.42 s")
+        first_passage_rows(case, "", p, r)
         reflected_wave_rows(case, "", p, r)
         ps = p["P1_Pa"] / (RHO * G * H)
         ts = tsim * math.sqrt(G / H)

@@ -157,10 +157,13 @@ struct FractionalStep {
   FractionalStep() : FractionalStep(parameters{}) {}
   explicit FractionalStep(const parameters& p) : prm(p) { validate_fields(p, name); }
 
-  /// nu_art = alpha c l0 / (2 (D + 2)) [m^2/s] for the signal speed c.
-  template <int D, std::floating_point S>
-  [[nodiscard]] S artificial_kinematic_viscosity(S c, S l0) const {
-    return S(prm.artificial_viscosity) * c * l0 / S(2 * (D + 2));
+  /// nu_art = alpha c0 l0 / (2 (D + 2)) [m^2/s], c0 the equation of state's
+  /// sound speed whatever the pressure scheme (the semi-implicit scheme's
+  /// signal speed is 0, and alpha would do nothing with it).
+  template <class St>
+  [[nodiscard]] typename St::S artificial_kinematic_viscosity(const St& s) const {
+    using S = typename St::S;
+    return S(prm.artificial_viscosity) * S(s.eos.sound_speed()) * S(s.params.spacing) / S(2 * (St::D + 2));
   }
 
   /// The time step for the current state; throws SimulationError when it has
@@ -188,7 +191,7 @@ struct FractionalStep {
     S dt = c > 0 ? reference : std::numeric_limits<S>::infinity();
     if (umax2 > 0) dt = std::min(dt, C * l0 / std::sqrt(umax2));
     if (g > 0) dt = std::min(dt, C * std::sqrt(l0 / g));
-    const S nu = S(prm.viscosity) + artificial_kinematic_viscosity<St::D>(S(s.eos.sound_speed()), l0) + numax;
+    const S nu = S(prm.viscosity) + artificial_kinematic_viscosity(s) + numax;
     if (nu > 0) dt = std::min(dt, S(prm.viscous_number) * l0 * l0 / nu);
     if constexpr (requires { s.pressure.max_time_step(s); }) dt = std::min(dt, S(s.pressure.max_time_step(s)));
     if (!(dt >= S(prm.min_dt_fraction) * reference) || !std::isfinite(dt)) {
@@ -226,7 +229,7 @@ struct FractionalStep {
     const S lap_scale = operators::laplacian_scale<D>(n0, s.reference.lambda);
     const Vec<D, S> g = s.params.gravity;
     const S nu0 = S(prm.viscosity);
-    const S nu_art = artificial_kinematic_viscosity<D>(S(s.eos.sound_speed()), l0);
+    const S nu_art = artificial_kinematic_viscosity(s);
     const auto viscous = boundary::participants<B, Use::viscosity>(kind);
     const auto artificial = boundary::participants<B, Use::artificial_viscosity>(kind);
     const auto gradient = boundary::participants<B, Use::velocity_gradient>(kind);

@@ -42,7 +42,9 @@ namespace mps::pressure {
 ///    of particles of that kind; the boundary sets the others,
 ///  - optionally `max_time_step(s)` [s]: the largest step the scheme's own
 ///    explicit terms allow (the diffusive WC-MPS's diffusion); the
-///    integrator's step is at most that.
+///    integrator's step is at most that,
+///  - optionally `recommend(params)` (static): defaults it sets in the other
+///    slots of a model's parameters (recommend_integrator below).
 template <class P, class St>
 concept PressureScheme = requires(P& p, const P& cp, St& s, const St& cs, typename St::S dt, Kind k) {
   { P::solves(k) } -> std::convertible_to<bool>;
@@ -53,5 +55,14 @@ concept PressureScheme = requires(P& p, const P& cp, St& s, const St& cs, typena
   p.initialize(s);
   p.update(s, dt);
 };
+
+/// For a scheme's recommend(): the integrator's artificial viscosity alpha
+/// and particle shifting coefficient A, where the model's integrator has them.
+template <class Params>
+void recommend_integrator(Params& p, double artificial_viscosity, double shifting) {
+  if constexpr (requires { p.integrator.artificial_viscosity; })
+    p.integrator.artificial_viscosity = artificial_viscosity;
+  if constexpr (requires { p.integrator.shifting; }) p.integrator.shifting = shifting;
+}
 
 }  // namespace mps::pressure

@@ -172,10 +172,8 @@ struct DeltaWcMps {
   /// Defaults this scheme sets in the other slots of a model's parameters.
   template <class Params>
   static void recommend(Params& p) {
-    if constexpr (requires { p.integrator.artificial_viscosity; })
-      p.integrator.artificial_viscosity = recommended_artificial_viscosity;
+    recommend_integrator(p, recommended_artificial_viscosity, recommended_shifting);
     if constexpr (requires { p.integrator.corrected_gradient; }) p.integrator.corrected_gradient = true;
-    if constexpr (requires { p.integrator.shifting; }) p.integrator.shifting = recommended_shifting;
   }
 
   [[nodiscard]] static constexpr bool solves(Kind k) noexcept { return k == Kind::Fluid; }

@@ -209,9 +209,7 @@ class SemiImplicit {
   /// Defaults this scheme sets in the other slots of a model's parameters.
   template <class Params>
   static void recommend(Params& p) {
-    if constexpr (requires { p.integrator.artificial_viscosity; })
-      p.integrator.artificial_viscosity = recommended_artificial_viscosity;
-    if constexpr (requires { p.integrator.shifting; }) p.integrator.shifting = recommended_shifting;
+    recommend_integrator(p, recommended_artificial_viscosity, recommended_shifting);
   }
 
   SemiImplicit() : SemiImplicit(parameters{}) {}
