@@ -46,7 +46,7 @@ app::BoxTankCase box_case(const app::DamBreakCase& c, double width, const std::v
   for (std::size_t k = 0; k < c.gauges.size(); ++k)
     b.gauges.push_back({"gauge" + std::to_string(k + 1) + "_m", c.gauges[k], width / 2});
   for (std::size_t k = 0; k < c.sensors.size(); ++k)
-    b.sensors.push_back({"pressure" + std::to_string(k + 1) + "_Pa", {d.tank_length, width / 2, c.sensors[k]}});
+    b.sensors.push_back({"pressure" + std::to_string(k + 1) + "_Pa", {d.tank_length, width / 2, c.sensors[k]}, {-1, 0, 0}});
   b.front = d.downstream_depth <= 0;  // the surge front over a dry bed
   return b;
 }

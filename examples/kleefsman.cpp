@@ -39,9 +39,9 @@ int main(int argc, char** argv) {
       const double face = box.hi[0], top = box.hi[2], y = 0.471;
       const double heights[4] = {0.021, 0.061, 0.101, 0.141};
       for (int k = 0; k < 4; ++k)
-        c.sensors.push_back({"P" + std::to_string(k + 1) + "_Pa", {face, y, heights[k]}});
+        c.sensors.push_back({"P" + std::to_string(k + 1) + "_Pa", {face, y, heights[k]}, {1, 0, 0}});
       for (int k = 0; k < 4; ++k)
-        c.sensors.push_back({"P" + std::to_string(k + 5) + "_Pa", {face - heights[k], y, top}});
+        c.sensors.push_back({"P" + std::to_string(k + 5) + "_Pa", {face - heights[k], y, top}, {0, 0, 1}});
       c.gauges = {{"H1_m", 0.496, 0.5}, {"H2_m", 0.992, 0.5}, {"H3_m", 1.488, 0.5}, {"H4_m", 2.638, 0.5}};
       c.front = false;  // the water runs towards -x here
       c.default_probe_every = 0.001;

@@ -128,7 +128,7 @@ TEST_CASE("3D hydrostatic tank comes to rest with the hydrostatic bed pressure",
   sim.every(0.01, [&](const auto& s) {
     if (s.time() < 0.5) return;
     const V at(L / 2, L / 2, 0);
-    sum += mps::probes::face_pressure(s.particles(), s.state().kernel, at, at, l0, s.reference().n0);
+    sum += mps::probes::face_pressure(s.particles(), s.state().kernel, at, at, l0, s.reference().n0, V(0, 0, 1));
     ++samples;
   });
   sim.run_until(1.0);
@@ -166,7 +166,8 @@ TEST_CASE("3D water level on a vertical line and a point sensor on an obstacle f
     P.p[c] = 100 + 2000 * P.x(2, c) - 500 * P.x(1, c);
   }
   const V at(0, 0.2, 0.05);
-  CHECK(mps::probes::face_pressure(P, w, at, at, l0, ref.n0) == Approx(100 + 2000 * 0.05 - 500 * 0.2).epsilon(1e-9));
+  CHECK(mps::probes::face_pressure(P, w, at, at, l0, ref.n0, V(1, 0, 0)) ==
+        Approx(100 + 2000 * 0.05 - 500 * 0.2).epsilon(1e-9));
 }
 
 TEST_CASE("3D runs restore from a checkpoint bit-identically and match across thread counts", "[solver][checkpoint][3d]") {

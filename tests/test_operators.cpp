@@ -232,7 +232,8 @@ TEST_CASE("pressure sensor: exact for a linear pressure field, on a one-sided wa
     CHECK(mps::probes::interpolated_pressure(P, w, inside, ref.n0, all) == Approx(exact(0.1, y)).epsilon(1e-10));
   }
   // A face: the mean of a linear field over the segment is its value at the middle.
-  const double face = mps::probes::face_pressure(P, w, mps::Vec<2>(0.2, 0.115), mps::Vec<2>(0.2, 0.205), l0, ref.n0);
+  const double face = mps::probes::face_pressure(P, w, mps::Vec<2>(0.2, 0.115), mps::Vec<2>(0.2, 0.205), l0, ref.n0,
+                                                   mps::Vec<2>(-1, 0));
   CHECK(face == Approx(exact(0.2, 0.16)).epsilon(1e-10));
   // Dry: no fluid within re reads 0; the plain wall-particle mean is not exact (the test can fail).
   CHECK(mps::probes::interpolated_pressure(P, w, mps::Vec<2>(0.5, 0.1), ref.n0, all) == 0.0);
@@ -242,4 +243,36 @@ TEST_CASE("pressure sensor: exact for a linear pressure field, on a one-sided wa
     shepard += wi * P.p[i], sw += wi;
   }
   CHECK(std::abs(shepard / sw - exact(0.2, 0.12)) > 10.0);
+}
+
+TEST_CASE("pressure sensor: a face reads the fluid in front of it, not the water over its edge", "[probes]") {
+  // The front face x = 0.2 m (normal +x) of a block 0.15 m high: water in
+  // front of it, x in [0.2, 0.4], with a linear field, and a layer over the
+  // block's top, x in [0, 0.2], z in [0.15, 0.3], at a pressure of its own
+  // (here 0, as in a layer running over the edge).
+  const double l0 = 0.01;
+  const Cubic<double> w(3.1 * l0);
+  const auto ref = mps::kernels::lattice_reference<2>(w, l0);
+  mps::Particles<2> P;
+  P.add(mps::geometry::fill_box<2, double>(mps::Vec<2>(0.2, 0), mps::Vec<2>(0.4, 0.3), l0), mps::Kind::Fluid);
+  const auto front = P.size();
+  P.add(mps::geometry::fill_box<2, double>(mps::Vec<2>(0, 0.15), mps::Vec<2>(0.2, 0.3), l0), mps::Kind::Fluid);
+  auto field = [](double x, double z) { return 3000 - 500 * x - 9810 * z; };
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const auto c = Eigen::Index(i);
+    P.p[c] = i < front ? field(P.x(0, c), P.x(1, c)) : 0.0;
+  }
+  for (double z : {0.135, 0.14, 0.145}) {  // the layer over the edge within re = 3.1 cm
+    const mps::Vec<2> at(0.2, z);
+    CHECK(mps::probes::face_pressure(P, w, at, at, l0, ref.n0, mps::Vec<2>(1, 0)) == Approx(field(0.2, z)).epsilon(1e-10));
+    // Without the face's side, the layer over the edge pulls the reading down.
+    CHECK(mps::probes::face_pressure(P, w, at, at, l0, ref.n0, mps::Vec<2>(0, 0)) < field(0.2, z) - 100);
+  }
+  // A face segment across the edge's height is the mean of the field over it.
+  CHECK(mps::probes::face_pressure(P, w, mps::Vec<2>(0.2, 0.05), mps::Vec<2>(0.2, 0.14), l0, ref.n0, mps::Vec<2>(2, 0)) ==
+        Approx(field(0.2, 0.095)).epsilon(1e-10));
+  // A normal that is not normal to the face is an error.
+  CHECK_THROWS_AS(mps::probes::face_pressure(P, w, mps::Vec<2>(0.2, 0.05), mps::Vec<2>(0.2, 0.14), l0, ref.n0,
+                                             mps::Vec<2>(1, 1)),
+                  mps::InvalidArgument);
 }

@@ -11,7 +11,8 @@
 //    each way; mps::probes::water_level_in);
 //  - pressure sensor: the fluid pressure interpolated at a point on a solid
 //    face (mps::probes::face_pressure with one point): a point on a tank wall
-//    or an obstacle face, given in the tank's coordinates.
+//    or an obstacle face, given in the tank's coordinates, with the face's
+//    normal towards the water (the fluid behind the face's plane is left out).
 
 #include <array>
 #include <string>
@@ -31,6 +32,7 @@ struct BoxTankCase {
   struct Sensor {
     std::string name;            ///< column name, with the unit (_Pa)
     std::array<double, 3> at{};  ///< [m], on a solid face
+    std::array<double, 3> normal{};  ///< the face's normal, towards the water
   };
   std::vector<Sensor> sensors;
   bool front = true;                   ///< write front_m
@@ -67,8 +69,8 @@ int run_box_tank(const std::string& name, const BoxTankCase& c, Params& prm, con
       row.push_back(double(
           mps::probes::water_level_in(P, H(S(g.x) - l0, S(g.y) - l0), H(S(g.x) + l0, S(g.y) + l0), l0)));
     for (const auto& p : c.sensors) {
-      const V at(S(p.at[0]), S(p.at[1]), S(p.at[2]));
-      row.push_back(double(mps::probes::face_pressure(P, s.state().kernel, at, at, l0, s.reference().n0)));
+      const V at(S(p.at[0]), S(p.at[1]), S(p.at[2])), normal(S(p.normal[0]), S(p.normal[1]), S(p.normal[2]));
+      row.push_back(double(mps::probes::face_pressure(P, s.state().kernel, at, at, l0, s.reference().n0, normal)));
     }
     return row;
   }, c.default_probe_every);

@@ -129,7 +129,7 @@ int run_dam_break(const std::string& name, const DamBreakCase& c, Params& prm, c
                                                mps::Kind::Wall));
     for (const auto& f : c.face_sensors)
       row.push_back(mps::probes::face_pressure(s.particles(), s.state().kernel, V(S(dam.tank_length), S(f.y0)),
-                                               V(S(dam.tank_length), S(f.y1)), ls, s.reference().n0));
+                                               V(S(dam.tank_length), S(f.y1)), ls, s.reference().n0, V(S(-1), S(0))));
     return row;
   }, c.default_probe_every);
 

@@ -16,6 +16,13 @@
 // at 0). A point whose fluid weight sum w is below
 // dry_fraction n0 is dry and reads 0. Samples come from the solver's state,
 // so a sensor reads at the probe interval (1 ms for the Zhou case).
+//
+// A face reads the fluid that presses on it: given the face's normal (towards
+// the fluid), the particles behind the face's plane are left out. On a flat
+// wall none are; near an edge of an obstacle they are the water flowing over
+// the edge on the other side, at a pressure that is not the face's (the box
+// of Kleefsman et al. 2005: a sensor 2 cm below the top edge of the front face
+// has the layer running over the top within re = 3.1 l0 at l0 = 0.025 m).
 
 #include <Eigen/Dense>
 
@@ -24,6 +31,7 @@
 #include <limits>
 #include <vector>
 
+#include "mps/core/error.hpp"
 #include "mps/core/particles.hpp"
 #include "mps/kernels/concept.hpp"
 
@@ -69,10 +77,16 @@ template <int D, std::floating_point S, kernels::Kernel K>
 }
 
 /// Mean interpolated fluid pressure [Pa] over the face from a to b (a point
-/// sensor when a == b), at points spaced at most l0/2.
+/// sensor when a == b), at points spaced at most l0/2, from the fluid on the
+/// side of the face that `normal` points to (any length; the zero vector: all
+/// the fluid around, for a point that is on no face). The face must lie in
+/// the plane normal to `normal`.
 template <int D, std::floating_point S, kernels::Kernel K>
-[[nodiscard]] S face_pressure(const Particles<D, S>& P, const K& w, const Vec<D, S>& a, const Vec<D, S>& b, S l0, S n0) {
+[[nodiscard]] S face_pressure(const Particles<D, S>& P, const K& w, const Vec<D, S>& a, const Vec<D, S>& b, S l0, S n0,
+                              const Vec<D, S>& normal) {
   const S length = (b - a).norm();
+  if (!normal.allFinite() || std::abs(normal.dot(b - a)) > S(1e-6) * normal.norm() * length)
+    throw InvalidArgument("pressure sensor: the face's normal must be finite and normal to the face");
   const int points = length > 0 ? static_cast<int>(std::ceil(length / (l0 / 2))) + 1 : 1;
   // The fluid particles within re of the face's box, once per reading.
   const S re = w.radius();
@@ -81,7 +95,8 @@ template <int D, std::floating_point S, kernels::Kernel K>
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
     const auto xi = P.x.col(static_cast<Eigen::Index>(i));
-    if ((xi.array() >= lo.array()).all() && (xi.array() <= hi.array()).all()) near.push_back(static_cast<Index>(i));
+    if ((xi.array() >= lo.array()).all() && (xi.array() <= hi.array()).all() && normal.dot(xi - a) >= S(0))
+      near.push_back(static_cast<Index>(i));
   }
   S sum = 0;
   for (int k = 0; k < points; ++k) {
