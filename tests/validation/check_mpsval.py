@@ -61,6 +61,19 @@ y = 0.5 * np.arange(20.0) + 2
 ma = mpsval.moving_average(y, 5)
 expect("moving_average of a line, interior", float(np.max(np.abs(ma[2:-2] - y[2:-2]))), 0.0, 1e-12)
 
+# time_average: exact for a line sampled unevenly (1 ms, then 4 ms apart), away
+# from the ends; a 2 ms window centred on a step from 0 to 1 between samples at
+# 0.499 and 0.5 s reads (0.5 * 1 ms + 1 ms) / 2 ms = 0.75 there, 0 two samples before.
+tu = np.concatenate([np.arange(0, 0.1, 0.001), np.arange(0.1, 0.3, 0.004)])
+ta = mpsval.time_average(tu, 3 * tu + 1, 0.01)
+inner = (tu > 0.01) & (tu < 0.29)
+expect("time_average of an unevenly sampled line, interior", float(np.max(np.abs(ta[inner] - (3 * tu + 1)[inner]))), 0.0,
+       1e-12)
+ts_ = np.arange(0, 1.0001, 0.001)
+step = np.where(ts_ < 0.5, 0.0, 1.0)
+expect("time_average of a step at the step", float(mpsval.time_average(ts_, step, 0.002)[500]), 0.75, 1e-9)
+expect("time_average of a step 2 ms before it", float(mpsval.time_average(ts_, step, 0.002)[498]), 0.0, 1e-12)
+
 if failures:
     print("%d failed: %s" % (len(failures), ", ".join(failures)))
     sys.exit(1)

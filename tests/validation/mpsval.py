@@ -67,6 +67,22 @@ def moving_average(y, window):
     return np.convolve(y, np.ones(window) / window, mode="same")
 
 
+def time_average(t, y, window):
+    """Centred moving average over `window` seconds of a signal sampled at
+    times t, evenly or not: the mean of the piecewise-linear signal over
+    [t - window/2, t + window/2], clipped to the record (the Kleefsman
+    pressures are sampled every 1 ms in places and every 4 ms in others)."""
+    t, y = np.asarray(t, float), np.asarray(y, float)
+    area = np.concatenate([[0.0], np.cumsum(0.5 * (y[1:] + y[:-1]) * np.diff(t))])
+
+    def integral(x):  # of the piecewise-linear signal from t[0] to x, exact
+        k = np.clip(np.searchsorted(t, x, side="right") - 1, 0, len(t) - 2)
+        return area[k] + 0.5 * (x - t[k]) * (y[k] + np.interp(x, t, y))
+
+    lo, hi = np.maximum(t - window / 2, t[0]), np.minimum(t + window / 2, t[-1])
+    return (integral(hi) - integral(lo)) / (hi - lo)
+
+
 def first_crossing(t, y, level):
     """The first time at which y reaches `level`, linearly interpolated
     between samples (nan if it never does)."""

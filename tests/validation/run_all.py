@@ -6,10 +6,11 @@ report.md (a table per case: metric, value, resolution, particles, wall time).
 usage: run_all.py --bin build/release/examples --out out/validation [--quick]
                   [--only martin_moyce,janosi,larocque,zhou,implicit,delta,float,kleefsman] [--threads N]
                   [--zhou-fine]
-                  [--kleefsman-dx 0.025,0.0125]
+                  [--kleefsman-dx 0.025,0.0125] [--kleefsman-end S] [--kleefsman-scheme wc-mps,delta-wc-mps]
 --quick runs coarse, short versions (minutes) to check the pipeline.
 The 3D case (kleefsman, Kleefsman et al. 2005) is not in the default --only:
-at l0 = 0.025 m its 6 s take about 1.5 h on one thread; name it and its resolutions
+at l0 = 0.025 m 1 s of flow takes about 9 min on two threads (the diffusive scheme 16 min), 6 s
+some 1 to 3.5 h; name it and its resolutions
 (0.025 and 0.0125 m: the 0.55 m depth is a whole number of spacings)."""
 import argparse
 import json
@@ -40,6 +41,8 @@ ap.add_argument("--zhou-fine", action="store_true",
 ap.add_argument("--threads", type=int, default=0)
 ap.add_argument("--kleefsman-dx", default="0.025,0.0125", help="resolutions [m] of the 3D case, comma-separated")
 ap.add_argument("--kleefsman-end", type=float, default=6.0, help="end time [s] of the 3D case")
+ap.add_argument("--kleefsman-scheme", default="wc-mps",
+                help="pressure schemes of the 3D case, comma-separated (wc-mps, delta-wc-mps)")
 ap.add_argument("--reuse", action="store_true", help="reuse completed runs already in --out (recompute metrics, plots)")
 args = ap.parse_args()
 os.makedirs(args.out, exist_ok=True)
@@ -605,12 +608,26 @@ if "kleefsman" in only:
         sel = (t >= a) & (t <= b)
         return float(p[sel].mean()) if sel.any() else float("nan")
 
-    for kl0 in ([0.05] if args.quick else [float(v) for v in args.kleefsman_dx.split(",")]):
+    def peak(t, p, a, b, window=0.0):
+        # The largest reading in [a, b] and its time; with a window [s], of
+        # the centred moving average over it (the same filter on the
+        # simulation and on the measurement).
+        if window > 0:
+            p = mpsval.time_average(t, p, window)
+        sel = (t >= a) & (t <= b)
+        k = np.argmax(p[sel])
+        return float(p[sel][k]), float(t[sel][k])
+
+    ref_peak5 = peak(ref_p["t_s"], ref_p["P1_Pa"], 0.3, 0.6, 0.005)
+    for scheme, kl0 in [(s, d) for s in args.kleefsman_scheme.split(",")
+                        for d in ([0.05] if args.quick else [float(v) for v in args.kleefsman_dx.split(",")])]:
         end = 0.6 if args.quick else args.kleefsman_end
-        out, r = run("kleefsman", "kleefsman_l0_%.4f" % kl0, "--dx", kl0, "--end-time", end)
+        name = "kleefsman_l0_%.4f" % kl0 if scheme == "wc-mps" else "kleefsman_%s_l0_%.4f" % (scheme, kl0)
+        out, r = run("kleefsman", name, "--dx", kl0, "--end-time", end, "--scheme", scheme)
         p = mpsval.read_csv(os.path.join(out, "probes.csv"))
         t = p["t_s"]
-        tag = "l0 = %g m" % kl0
+        tag = "l0 = %g m" % kl0 + ("" if scheme == "wc-mps" else ", " + scheme)
+        png = name[len("kleefsman_"):]
         fig, axes = plt.subplots(2, 2, figsize=(10, 6), sharex=True)
         for k, ax in zip(range(1, 5), axes.flat):
             name = "H%d_m" % k
@@ -624,7 +641,7 @@ if "kleefsman" in only:
         axes[1, 0].set_xlabel("t [s]")
         axes[1, 1].set_xlabel("t [s]")
         axes[0, 0].legend()
-        save(fig, "kleefsman_heights_l0_%g.png" % kl0)
+        save(fig, "kleefsman_heights_%s.png" % png)
         row(side, "P1 onset (first > 1 kPa) [s], %s" % tag, onset(t, p["P1_Pa"]), r, "measured %.3f s" %
             onset(ref_p["t_s"], ref_p["P1_Pa"]))
         # The same onset on a clock that starts with the column's fall: the
@@ -636,12 +653,14 @@ if "kleefsman" in only:
         row(side, "H4 first 1 cm fall [s], %s" % tag, fall4, r, "measured %.3f s" % ref_fall)
         row(side, "P1 onset after H4's first 1 cm fall [s], %s" % tag, onset(t, p["P1_Pa"]) - fall4, r,
             "measured %.3f s" % (onset(ref_p["t_s"], ref_p["P1_Pa"]) - ref_fall))
-        first = (t >= 0.3) & (t <= 0.6)
-        if first.any():
-            k = np.argmax(p["P1_Pa"][first])
-            row(side, "P1 first peak [Pa], %s" % tag, float(p["P1_Pa"][first][k]), r,
+        if ((t >= 0.3) & (t <= 0.6)).any():
+            value, at = peak(t, p["P1_Pa"], 0.3, 0.6)
+            row(side, "P1 first peak [Pa], %s" % tag, value, r,
                 "at t = %.3f s; measured 11.2 kPa at 0.415 s; sampled every %.3g ms" % (
-                    t[first][k], 1e3 * float(np.median(np.diff(t)))))
+                    at, 1e3 * float(np.median(np.diff(t)))))
+            value, at = peak(t, p["P1_Pa"], 0.3, 0.6, 0.005)
+            row(side, "P1 first peak of the 5 ms moving average [Pa], %s" % tag, value, r,
+                "at t = %.3f s; measured %.0f Pa at %.3f s, averaged alike" % ((at,) + ref_peak5))
         for k in range(1, 5):
             name = "P%d_Pa" % k
             if t[-1] >= 1.0:
@@ -664,7 +683,7 @@ if "kleefsman" in only:
             ax.set_ylabel("p [kPa]")
             ax.set_xlim(0, min(6.0, max(t[-1], 1.0)))
         axes[0, 0].legend()
-        save(fig, "kleefsman_pressures_l0_%g.png" % kl0)
+        save(fig, "kleefsman_pressures_%s.png" % png)
         row(side, "particles (fluid), steps, %s" % tag, r["particles"]["fluid"], r, "%d steps" % r["steps"])
 
 # ---- report ------------------------------------------------------------------
