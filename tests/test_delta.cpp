@@ -2,7 +2,9 @@
 // fluid: the diffusion vanishes on still water in the hydrostatic state and
 // conserves the fluid's total number density; the continuity rate is the time
 // derivative of the number density sum; the extrapolation gives every
-// solid particle rho0 g x its depth under an exactly hydrostatic fluid; still
+// solid particle rho0 g x its depth under an exactly hydrostatic fluid; the
+// surface extrapolation gives the surface rows the pressure of their depth
+// (the lattice's layer ratios checked against a recount); still
 // water started hydrostatic stays at rest with the hydrostatic bed pressure; a restart is bit-identical (the
 // number density is state).
 #include <catch2/catch.hpp>
@@ -200,6 +202,60 @@ TEST_CASE("delta-WC-MPS: the time step keeps the explicit diffusion stable", "[p
   CHECK(std::isinf(sim3.state().pressure.max_time_step(sim3.state())));
 }
 
+TEST_CASE("lattice layer ratio: the recounted number density of a still tank's top rows", "[kernels][delta]") {
+  auto sim = still_tank(still_params(0.02));
+  const auto& s = sim.state();
+  const auto& P = s.particles;
+  const double l0 = 0.02, re = s.kernel.radius(), top = kH - l0 / 2;
+  int checked[2] = {0, 0};
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const auto k = Eigen::Index(i);
+    if (P.kind[i] != mps::Kind::Fluid || std::abs(P.x(0, k) - kWidth / 2) > kWidth / 2 - re - l0) continue;
+    const int depth = int(std::lround((top - P.x(1, k)) / l0));
+    if (depth > 1) continue;
+    double n = 0;
+    s.context().for_each_pair(i, mps::operators::All{}, [&](const auto& pr) { n += pr.w; });
+    CHECK(n / s.reference.n0 == Approx(mps::kernels::lattice_layer_ratio<2>(s.kernel, l0, depth)).epsilon(1e-12));
+    ++checked[depth];
+  }
+  CHECK(checked[0] > 5);
+  CHECK(checked[1] > 5);
+  // Fully supported from the third layer (the cubic kernel at re = 3.1 l0): 1 within 2e-5, then exactly.
+  CHECK(mps::kernels::lattice_layer_ratio<3>(s.kernel, l0, 2) == Approx(1).epsilon(2e-5));
+  CHECK(mps::kernels::lattice_layer_ratio<3>(s.kernel, l0, 3) == 1.0);
+  CHECK(mps::kernels::lattice_layer_ratio<3>(s.kernel, l0, 0) < mps::kernels::lattice_layer_ratio<3>(s.kernel, l0, 1));
+}
+
+TEST_CASE("delta-WC-MPS: surface extrapolation gives the surface particles the pressure of their depth", "[pressure][delta]") {
+  for (const bool extrapolate : {true, false}) {
+    auto prm = still_params(0.02);
+    prm.pressure.surface_extrapolation = extrapolate;
+    auto sim = still_tank(prm);
+    auto& s = sim.state();
+    const auto& P = s.particles;
+    // At rest in the hydrostatic state the update keeps n; the beta-test
+    // flags the two top rows (n / n0 = 0.66 and 0.96 < beta = 0.97).
+    s.pressure.update(s, 1e-6);
+    const double l0 = 0.02, re = s.kernel.radius();
+    int rows[2] = {0, 0};
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const auto k = Eigen::Index(i);
+      // Two radii from the side walls: the top row's second sweep reads the
+      // second row's values within re, which see the walls within re.
+      if (P.kind[i] != mps::Kind::Fluid || std::abs(P.x(0, k) - kWidth / 2) > kWidth / 2 - 2 * re - l0) continue;
+      const double depth = kH - P.x(1, k);  // below the surface, half a spacing above the top row
+      if (depth > 2 * l0) continue;
+      ++rows[depth > l0];
+      if (extrapolate)
+        CHECK(P.p[k] == Approx(kRho * kG * depth).epsilon(1e-8));
+      else
+        CHECK(P.p[k] == 0);
+    }
+    CHECK(rows[0] > 5);
+    CHECK(rows[1] > 5);
+  }
+}
+
 TEST_CASE("fluid-extrapolated walls: every solid particle reads rho0 g x its depth under still water",
           "[boundary][delta]") {
   auto sim = still_tank(still_params(0.02));
@@ -269,8 +325,11 @@ TEST_CASE("delta-WC-MPS: a restart continues bit-identically (the number density
   const mps::geometry::DamBreak<double> d{.tank_length = 0.4, .tank_height = 0.3, .column_length = 0.1,
                                           .column_height = 0.2};
   const double l0 = 0.01;
+  const bool extrapolate = GENERATE(false, true);
+  INFO("surface extrapolation " << extrapolate);
   auto make = [&] {
     auto p = still_params(l0);
+    p.pressure.surface_extrapolation = extrapolate;
     auto particles = d.prepare(p);
     return mps::Solver<Model>(std::move(particles), p);
   };

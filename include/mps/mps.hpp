@@ -23,6 +23,7 @@
 #include "mps/operators/divergence.hpp"
 #include "mps/operators/gradient.hpp"
 #include "mps/operators/laplacian.hpp"
+#include "mps/operators/linear_fit.hpp"
 #include "mps/operators/number_density.hpp"
 
 #include "mps/eos/concept.hpp"

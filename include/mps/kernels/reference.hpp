@@ -74,6 +74,29 @@ template <int D, kernels::Kernel K>
   return sum;
 }
 
+/// n / n0 of a particle `depth` layers below the outermost layer of the
+/// D-dimensional regular lattice of spacing l0 cut by a plane normal to its
+/// last axis (depth 0: a particle of the outermost layer; its neighbours are
+/// the lattice points at most `depth` layers above it): the number-density
+/// deficit that the beta-test sees under a flat free surface. With the cubic
+/// kernel at re = 3.1 l0: 0.659 and 0.960 in 2D, 0.704 and 0.969 in 3D for
+/// depths 0 and 1, 1 from depth 3 (depth 2 within 2e-5), so the beta-test at
+/// beta = 0.97 flags the two outermost layers.
+template <int D, kernels::Kernel K>
+  requires Dimension<D>
+[[nodiscard]] typename K::scalar lattice_layer_ratio(const K& w, typename K::scalar l0, int depth) {
+  using S = typename K::scalar;
+  if (!(l0 > S(0))) throw InvalidArgument("lattice_layer_ratio: spacing l0 must be > 0 m");
+  if (depth < 0) throw InvalidArgument("lattice_layer_ratio: depth must be >= 0 layers");
+  S all = 0, kept = 0;
+  for_each_lattice_point<D>(static_cast<int>(std::ceil(w.radius() / l0)), [&](int k0, int k1, int k2) {
+    const S wr = w(l0 * std::sqrt(static_cast<S>(k0 * k0 + k1 * k1 + k2 * k2)));
+    all += wr;
+    if ((D == 3 ? k2 : k1) <= depth) kept += wr;
+  });
+  return kept / all;
+}
+
 namespace detail {
 
 /// Radial integral int_0^re f(r) (surface of the unit D-sphere) r^(D-1) dr by

@@ -72,7 +72,10 @@
 // density that goes with it, n = n0: with the divergence form the rate of a
 // particle with half a neighbourhood is biased, and its evolved n would drift
 // (measured: +3 % in 1 s of still water), then kick the particle when it
-// rejoins the bulk. (surface_test = false: p from the evolved n everywhere, as
+// rejoins the bulk. With surface_extrapolation the flagged particles take
+// instead the interior's pressure extrapolated to p = 0 at the surface, half
+// a spacing beyond the outermost particles (extrapolate_surface(); off by
+// default). (surface_test = false: p from the evolved n everywhere, as
 // in delta-SPH; measured noisier with the divergence form: Zhou P1 noise 0.58
 // against 0.28 rho g H at l0 = 0.02 m; not measured with the exact rate.)
 // Negative fluid pressures are clamped to zero unless keep_negative_pressure,
@@ -92,6 +95,7 @@
 // particle from the domain with c0 = 25 and 35 m/s; at 0.01 and 0.005 it ran
 // through, and still water at l0 = 0.01 m is as quiet (std 0.6 % rho g H).
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -105,6 +109,7 @@
 #include "mps/kernels/reference.hpp"
 #include "mps/operators/gradient.hpp"
 #include "mps/operators/laplacian.hpp"
+#include "mps/operators/linear_fit.hpp"
 #include "mps/pressure/concept.hpp"
 
 namespace mps::pressure {
@@ -142,12 +147,20 @@ struct DeltaWcMps {
     bool keep_negative_pressure = false;  ///< false: fluid p < 0 is set to 0
     bool surface_test = true;             ///< beta-test surface particles get p = 0 and n = n0
     bool exact_rate = true;               ///< continuity: dn/dt = d/dt sum_j w(r_ij); false: -n div u
+    /// Surface particles get the interior's pressure extrapolated to p = 0 at
+    /// the surface, not p = 0 at their own centres (see extrapolate_surface()).
+    bool surface_extrapolation = false;
     template <class V>
     void describe(V& v) {
       v(Spec{.key = "surface_test", .flag = "surface-test",
              .label = "free-surface particles (beta-test on the recounted n) get p = 0 and n = n0",
              .note = "false: p from the evolved n everywhere"},
         surface_test);
+      v(Spec{.key = "surface_extrapolation", .flag = "surface-extrapolation",
+             .label = "free-surface particles get the interior's pressure gradient extrapolated to p = 0 at the "
+                      "surface, (0.5 + k) l0 beyond a particle k layers deep",
+             .note = "false: p = 0 at the surface particles' centres (Koshizuka & Oka 1996)"},
+        surface_extrapolation);
       v(Spec{.key = "exact_rate", .flag = "exact-rate",
              .label = "continuity equation as the time derivative of the number density sum",
              .note = "false: -n times the MPS divergence (Koshizuka & Oka 1996)"},
@@ -208,6 +221,11 @@ struct DeltaWcMps {
     using S = typename St::S;
     // W_odd, a constant of the run (kernel and spacing), for max_time_step().
     checkerboard_ = double(kernels::lattice_checkerboard_weight<St::D>(s.kernel, s.params.spacing));
+    // n / n0 of the lattice's layers under a flat surface, down to the first
+    // that is fully supported, for surface_depth().
+    layer_ratio_.clear();
+    for (int k = 0; layer_ratio_.empty() || layer_ratio_.back() < 1 - 1e-12; ++k)
+      layer_ratio_.push_back(double(kernels::lattice_layer_ratio<St::D>(s.kernel, s.params.spacing, k)));
     auto& P = s.particles;
     const S n0 = s.reference.n0;
     for (std::size_t i = 0; i < P.size(); ++i) {
@@ -259,6 +277,7 @@ struct DeltaWcMps {
     const auto continuity = boundary::participants<B, boundary::Use::continuity>(kind);
     rate_.resize(P.size());
     surface_.resize(P.size());
+    ratio_.resize(P.size());
     // Rates from the old n of every neighbour, then the update: the result
     // does not depend on the order of particles or the thread count.
     operators::for_each_target(P.size(), boundary::fluid(kind), [&](std::size_t i) {
@@ -279,6 +298,7 @@ struct DeltaWcMps {
         if (kind[pr.j] == Kind::Fluid) diff(pr);
       });
       surface_[i] = prm.surface_test && s.free_surface.is_surface(count, n0);
+      ratio_[i] = double(count / n0);
       const S continuity_rate = exact ? div : -P.n[k] * div_scale * div;
       rate_[i] = double(continuity_rate + diff_scale * diff.sum);
     });
@@ -287,11 +307,107 @@ struct DeltaWcMps {
       P.n[k] += dt * S(rate_[i]);
     });
     finish(s, true);
+    if (prm.surface_test && prm.surface_extrapolation) extrapolate_surface(s);
+  }
+
+  /// Depth [layers] below the outermost layer of a flat surface at which a
+  /// lattice particle has the number-density ratio n / n0 (kernels::lattice_layer_ratio,
+  /// interpolated linearly between layers; 0 below the outermost layer's ratio).
+  [[nodiscard]] double surface_depth(double ratio) const {
+    if (layer_ratio_.empty() || ratio <= layer_ratio_.front()) return 0;
+    for (std::size_t k = 1; k < layer_ratio_.size(); ++k)
+      if (ratio <= layer_ratio_[k])
+        return double(k - 1) + (ratio - layer_ratio_[k - 1]) / (layer_ratio_[k] - layer_ratio_[k - 1]);
+    return double(layer_ratio_.size() - 1);
   }
 
   parameters prm;
 
  private:
+  // The pressure of the free-surface particles (surface_extrapolation). The
+  // condition p = 0 holds on the surface, which lies half a spacing beyond the
+  // outermost particles' centres (a particle stands for the cell of side l0
+  // around it), not at those centres; and the beta-test also flags particles
+  // a layer or more inside it (at beta = 0.97 and re = 3.1 l0 the second layer
+  // of a flat lattice, n / n0 = 0.960 in 2D, 0.969 in 3D). p = 0 on all of
+  // them offsets the whole water body's pressure: measured, still water at
+  // l0 = 0.01 m reads at the bed rho g (H - l0) (49 Pa below rho g (H - l0/2),
+  // the lowest row's hydrostatic pressure), 15 % low in a 4 cm layer; in 3D at
+  // l0 = 0.035 m a 0.14 m layer read 17 % low at the wall. Instead each surface
+  // particle takes the value at its centre of the pressure that is linear
+  // with the interior's gradient and zero at the surface:
+  //   p_i = -d_i n_i . grad p,   d_i = (0.5 + k_i) l0,
+  // where grad p is the linear fit (operators::LinearFitSum) of the pressures
+  // of the non-surface fluid neighbours, n_i = -grad C / |grad C| the outward
+  // normal from the particle concentration (number density participants),
+  // and k_i = surface_depth(n_i* / n0) the particle's depth in layers from its
+  // recounted number-density deficit. Clamped to [0, the largest neighbouring
+  // interior pressure]; the number density follows, n = n0 EOS^-1(p). Where
+  // the fit is ill-posed (a splash, a thin jet with no interior) p stays 0;
+  // a second sweep takes the first's surface values in (below).
+  // Gravity and the fluid's acceleration enter only through the interior's
+  // gradient: a free-falling body (gradient 0) keeps p = 0 at its surface,
+  // a hydrostatic one gets rho g d_i. Since the fit reads only interior
+  // particles, the result does not depend on the order of the surface
+  // particles or the thread count.
+  template <class St>
+  void extrapolate_surface(St& s) {
+    using S = typename St::S;
+    constexpr int D = St::D;
+    using B = typename St::boundary_type;
+    auto& P = s.particles;
+    const auto c = s.context();
+    const S n0 = s.reference.n0;
+    const S l0 = S(s.params.spacing);
+    const auto& kind = P.kind;
+    const auto counted = boundary::participants<B, boundary::Use::number_density>(kind);
+    const auto interior = [&](std::size_t j) { return kind[j] == Kind::Fluid && !surface_[j]; };
+    // The value of surface particle i from the neighbours that `known`
+    // gives a pressure (value >= 0; < 0: not known); -1 if none can be fitted.
+    const auto extrapolate = [&](std::size_t i, const auto& known) {
+      operators::LinearFitSum<D, S> fit{.re = s.kernel.radius()};
+      Vec<D, S> toward = Vec<D, S>::Zero();  // grad C: towards the neighbours
+      S p_max = 0;
+      c.for_each_pair(i, operators::All{}, [&](const auto& pr) {
+        const auto j = static_cast<std::size_t>(pr.j);
+        if (counted(j)) toward += (pr.w / pr.r2) * pr.r;
+        const S pj = known(j);
+        if (pj >= 0) {
+          fit.add(pr.r, pr.w, pj);
+          p_max = std::max(p_max, pj);
+        }
+      });
+      const auto f = fit.solve();
+      if (!f || !(toward.norm() > S(0))) return -1.0;
+      const S d = (S(0.5) + S(surface_depth(ratio_[i]))) * l0;
+      const S p = std::clamp(d * toward.normalized().dot(f->gradient), S(0), p_max);
+      return std::isfinite(p) ? double(p) : -1.0;
+    };
+    // First from the interior alone; then, where that fit is ill-posed, from
+    // the interior and the surface particles the first sweep gave a value:
+    // under a flat surface the outermost layer's interior neighbours are the
+    // third layer (and a fourth at w(3 l0), 1e-3 of it), too thin a band for
+    // a vertical gradient, and its second sweep reads the second layer too.
+    // Each sweep reads only what the one before wrote: no order dependence.
+    surface_p_.assign(P.size(), -1);
+    operators::for_each_target(P.size(), boundary::fluid(kind), [&](std::size_t i) {
+      if (surface_[i]) surface_p_[i] = extrapolate(i, [&](std::size_t j) { return interior(j) ? P.p[j] : S(-1); });
+    });
+    second_p_ = surface_p_;
+    operators::for_each_target(P.size(), boundary::fluid(kind), [&](std::size_t i) {
+      if (surface_[i] && surface_p_[i] < 0)
+        second_p_[i] = extrapolate(i, [&](std::size_t j) {
+          return interior(j) ? P.p[j] : kind[j] == Kind::Fluid ? S(surface_p_[j]) : S(-1);
+        });
+    });
+    operators::for_each_target(P.size(), boundary::fluid(kind), [&](std::size_t i) {
+      if (!(second_p_[i] > 0)) return;
+      const auto k = static_cast<Eigen::Index>(i);
+      P.p[k] = S(second_p_[i]);
+      P.n[k] = n0 * s.eos.ratio(P.p[k]);
+    });
+  }
+
   // delta h c0 kappa 2d/(lambda n0), kappa = n0 / (rho0 c0^2), h = re / 2.
   template <class St>
   [[nodiscard]] typename St::S diffusion_scale(const St& s) const {
@@ -323,6 +439,10 @@ struct DeltaWcMps {
 
   std::vector<double> rate_;            // dn/dt of this step [1/s] (workspace)
   std::vector<unsigned char> surface_;  // free-surface flags of this step (workspace)
+  std::vector<double> ratio_;           // recounted n* / n0 of this step (workspace)
+  std::vector<double> surface_p_;       // extrapolated surface pressures [Pa], -1: none (workspace)
+  std::vector<double> second_p_;        // the same after the second sweep (workspace)
+  std::vector<double> layer_ratio_;     // kernels::lattice_layer_ratio by depth (set by initialize())
   double checkerboard_ = 0;             // W_odd of the lattice (set by initialize())
 };
 

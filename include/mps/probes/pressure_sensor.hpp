@@ -24,8 +24,6 @@
 // of Kleefsman et al. 2005: a sensor 2 cm below the top edge of the front face
 // has the layer running over the top within re = 3.1 l0 at l0 = 0.025 m).
 
-#include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -34,6 +32,7 @@
 #include "mps/core/error.hpp"
 #include "mps/core/particles.hpp"
 #include "mps/kernels/concept.hpp"
+#include "mps/operators/linear_fit.hpp"
 
 namespace mps::probes {
 
@@ -42,38 +41,21 @@ namespace mps::probes {
 template <int D, std::floating_point S, kernels::Kernel K>
 [[nodiscard]] S interpolated_pressure(const Particles<D, S>& P, const K& w, const Vec<D, S>& x, S n0,
                                       const std::vector<Index>& near, S dry_fraction = S(0.05)) {
-  using M = Eigen::Matrix<S, D + 1, D + 1>;
-  using V = Eigen::Matrix<S, D + 1, 1>;
-  const S re = w.radius();
-  M A = M::Zero();  // moments of the basis (1, r/re): dimensionless
-  V b = V::Zero();
-  S sum_w = 0, sum_wp = 0;
+  operators::LinearFitSum<D, S> fit{.re = w.radius()};
+  S sum_wp = 0;
   S p_min = std::numeric_limits<S>::infinity(), p_max = -p_min;
-  int count = 0;
   for (const Index f : near) {
     const Vec<D, S> r = P.x.col(f) - x;
     const S wf = w(r.norm());
     if (wf <= S(0)) continue;
-    V basis;
-    basis[0] = 1;
-    basis.template tail<D>() = r / re;
-    A.noalias() += wf * basis * basis.transpose();
-    b += (wf * P.p[f]) * basis;
-    sum_w += wf;
+    fit.add(r, wf, P.p[f]);
     sum_wp += wf * P.p[f];
     p_min = std::min(p_min, P.p[f]);
     p_max = std::max(p_max, P.p[f]);
-    ++count;
   }
-  if (sum_w < dry_fraction * n0) return S(0);
-  if (count > D) {
-    const Eigen::LDLT<M> ldlt(A / sum_w);
-    if (ldlt.info() == Eigen::Success && ldlt.vectorD().minCoeff() > S(1e-4)) {  // not near-collinear
-      const V c = ldlt.solve(b / sum_w);
-      if (std::isfinite(c[0])) return std::clamp(c[0], p_min, p_max);
-    }
-  }
-  return sum_wp / sum_w;
+  if (fit.sum_w < dry_fraction * n0) return S(0);
+  if (const auto c = fit.solve()) return std::clamp(c->value, p_min, p_max);
+  return sum_wp / fit.sum_w;
 }
 
 /// Mean interpolated fluid pressure [Pa] over the face from a to b (a point
