@@ -140,8 +140,19 @@ add_test(NAME config_repeat_dam_break_3d
   COMMAND ${Python3_EXECUTABLE} ${_val}/check_config_repeat.py $<TARGET_FILE:dam_break> ${_out}/config_repeat_3d
           collision=0.75 -- --dx 0.05 --end-time 0.01 --threads 1 --tank-length 1 --tank-width 0.3
           --tank-height 0.5 --column-length 0.3 --column-height 0.3 --gauge 0.5)
+# The diffusive scheme, whose flags surface-test, exact-rate and
+# hydrostatic-correction are on by default (config.toml once wrote them as
+# false, so the repeat switched them off), and corrected-gradient, on with it.
+add_test(NAME config_repeat_dam_break_delta
+  COMMAND ${Python3_EXECUTABLE} ${_val}/check_config_repeat.py $<TARGET_FILE:dam_break> ${_out}/config_repeat_delta
+          surface-test=true exact-rate=true hydrostatic-correction=true corrected-gradient=true
+          surface-extrapolation=false -- --dx 0.04 --end-time 0.02 --threads 1 --scheme delta-wc-mps)
+# The semi-implicit scheme, whose viscosity and shifting defaults differ.
+add_test(NAME config_repeat_dam_break_implicit
+  COMMAND ${Python3_EXECUTABLE} ${_val}/check_config_repeat.py $<TARGET_FILE:dam_break> ${_out}/config_repeat_implicit
+          alpha=0.02 shifting=0.05 -- --dx 0.04 --end-time 0.02 --threads 1 --scheme implicit-mps --courant 0.1)
 set_tests_properties(config_files readme_case_file config_repeat_dam_break_2d config_repeat_dam_break_3d
-  PROPERTIES LABELS cli)
+  config_repeat_dam_break_delta config_repeat_dam_break_implicit PROPERTIES LABELS cli)
 
 # Quick versions of every case: coarse, short, one physical check each.
 mps_run_and_check(martin_moyce_quick case mm_quick

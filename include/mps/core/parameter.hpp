@@ -68,11 +68,14 @@ struct Spec {
   }
 };
 
-/// The shortest text that reads back as the same number ("" for NaN): for
-/// defaults shown by --help, config files and messages that must round-trip.
+/// The shortest text that reads back as the same number ("" for NaN; "true"
+/// or "false" for a bool): for defaults shown by --help, config files and
+/// messages that must round-trip.
 template <class T>
 std::string exact(T value) {
-  if constexpr (std::is_floating_point_v<T>) {
+  if constexpr (std::is_same_v<T, bool>) {
+    return value ? "true" : "false";
+  } else if constexpr (std::is_floating_point_v<T>) {
     if (std::isnan(value)) return "";
     char buf[48];
     const auto r = std::to_chars(buf, buf + sizeof buf, value);

@@ -111,7 +111,10 @@ void add_parameter_flags(CLI::App& cli, Params& p, bool skip_existing = false) {
       if (slot != "case") help += " (" + std::string(slot) + ")";
       const std::string flag = "--" + std::string(s.flag);
       if constexpr (std::is_same_v<T, bool>) {
-        cli.add_flag(flag, value, help);
+        // The default recorded too: config.toml writes a flag without one as
+        // false, which would switch off, on repeating the run, a flag that is
+        // on by default.
+        cli.add_flag(flag, value, help)->default_str(exact(value));
       } else {
         cli.add_option(flag, value, help + ", in " + s.range())
             ->check(in_range(s, std::is_integral_v<T>))

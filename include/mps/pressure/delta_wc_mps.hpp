@@ -342,7 +342,11 @@ struct DeltaWcMps {
   // normal from the particle concentration (number density participants),
   // and k_i = surface_depth(n_i* / n0) the particle's depth in layers from its
   // recounted number-density deficit. Clamped to [0, the largest neighbouring
-  // interior pressure]; the number density follows, n = n0 EOS^-1(p). Where
+  // interior pressure]; the number density follows, n = n0 EOS^-1(p) (tried
+  // instead, Zhou at l0 = 0.005 m, P1 face noise / rho g H, 0.025 and 0.037
+  // in two runs with this n, 0.011 and 0.013 without the option: n = n0 as
+  // with p = 0, 0.026, and still water 0.1 m deep flickers, bed std 3 %
+  // rho g H; n of the hydrostatic part d n_i . rho0 g alone, 0.025). Where
   // the fit is ill-posed (a splash, a thin jet with no interior) p stays 0;
   // a second sweep takes the first's surface values in (below).
   // Gravity and the fluid's acceleration enter only through the interior's
