@@ -147,6 +147,11 @@ add_test(NAME config_repeat_dam_break_delta
   COMMAND ${Python3_EXECUTABLE} ${_val}/check_config_repeat.py $<TARGET_FILE:dam_break> ${_out}/config_repeat_delta
           surface-test=true exact-rate=true hydrostatic-correction=true corrected-gradient=true
           surface-extrapolation=false -- --dx 0.04 --end-time 0.02 --threads 1 --scheme delta-wc-mps)
+# --help names the defaults the other schemes take (artificial viscosity,
+# shifting, corrected gradient), in the order of the flags.
+add_test(NAME help_names_scheme_defaults COMMAND zhou --help)
+set_tests_properties(help_names_scheme_defaults PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+  "--alpha .*\\(default 0\\.02 with --scheme delta-wc-mps\\) \\(default 0\\.02 with --scheme implicit-mps\\).*--shifting .*\\(default 0\\.01 with --scheme delta-wc-mps\\) \\(default 0\\.05 with --scheme implicit-mps\\).*--corrected-gradient=false.*\\(default true with --scheme delta-wc-mps\\)")
 # The semi-implicit scheme, whose viscosity and shifting defaults differ.
 add_test(NAME config_repeat_dam_break_implicit
   COMMAND ${Python3_EXECUTABLE} ${_val}/check_config_repeat.py $<TARGET_FILE:dam_break> ${_out}/config_repeat_implicit

@@ -22,10 +22,8 @@ void BasicSetup<D>::add_flags(CLI::App& cli) {
   mps::harness::add_parameter_flags(cli, wc);
   mps::harness::add_parameter_flags(cli, delta, true);
   mps::harness::add_parameter_flags(cli, implicit, true);
-  auto* alpha = cli.get_option("--alpha");
-  alpha->description(alpha->get_description() + " (default " + mps::exact(delta.integrator.artificial_viscosity) +
-                     " with --scheme delta-wc-mps, " + mps::exact(implicit.integrator.artificial_viscosity) +
-                     " with implicit-mps)");
+  mps::harness::note_other_defaults(cli, wc, delta, "--scheme delta-wc-mps");
+  mps::harness::note_other_defaults(cli, wc, implicit, "--scheme implicit-mps");
   cli.parse_complete_callback([this, &cli] {
     if (scheme == "delta-wc-mps") mps::harness::adopt_defaults(cli, wc, mps::Parameters<DeltaModel>{});
     if (scheme == "implicit-mps") mps::harness::adopt_defaults(cli, wc, mps::Parameters<ImplicitModel>{});

@@ -167,6 +167,22 @@ inline bool given(const CLI::App& cli, const Spec& s) {
 }
 }  // namespace detail
 
+/// Appends to the help of every flag bound to `bound` whose default differs in
+/// `other` (another model's parameters) the default it takes there,
+/// "(default V with LABEL)": e.g. the artificial viscosity, the corrected
+/// gradient and the shifting that a scheme recommends (adopt_defaults applies them).
+template <class Bound, class Other>
+void note_other_defaults(CLI::App& cli, const Bound&, const Other& other, std::string_view label) {
+  const auto differing = detail::differing_defaults<Bound, Other>();
+  Bound scratch{};
+  copy_shared_fields(other, scratch, [&](std::string_view slot, const Spec& s, const auto& theirs, const auto&) {
+    if (!detail::listed(differing, slot, s)) return false;
+    if (auto* opt = cli.get_option_no_throw("--" + std::string(s.flag)); opt != nullptr)
+      opt->description(opt->get_description() + " (default " + exact(theirs) + " with " + std::string(label) + ")");
+    return false;
+  });
+}
+
 /// After parsing, for a run of another model than the one whose parameters
 /// the flags write to (`bound`): every flag that was not given (on the command
 /// line or in the case file) takes the other model's default where the two
