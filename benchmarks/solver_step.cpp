@@ -2,7 +2,8 @@
 // on a 2D dam break (Zhou-like tank: 3.22 m, column 1.2 m x 0.6 m) of about
 // 1e4, 1e5 and 1e6 particles, at re/l0 = 2.1 and 3.1; StepDelta: the same
 // with the diffusive WC-MPS (its defaults), at re/l0 = 3.1; Step3D: a 3D dam break (the
-// SPHERIC Test 2 tank, column 1.2 m x 1 m x 0.55 m) of about 1e5 and 1e6 particles.
+// SPHERIC Test 2 tank, column 1.2 m x 1 m x 0.55 m) of about 1e5 and 1e6 particles;
+// StepDelta3D: the same with the diffusive WC-MPS at re/l0 = 3.1.
 // Each benchmark iteration is one time step, after 20 warm-up steps.
 // Counters: particle-steps/s (items/s) and fluid particle-steps/s, seconds per step of every pass,
 // neighbour-list entries per particle, nanoseconds per list entry of each pass and
@@ -108,8 +109,8 @@ static void Step(benchmark::State& st) {
 // The same in 3D: the SPHERIC Test 2 tank without the box (3.22 m x 1 m x
 // 1 m walls, column 1.2 m x 1 m x 0.55 m), at the spacing that gives about N
 // particles in all (the tank's solid layers included).
+template <class Model>
 static void Step3D(benchmark::State& st) {
-  using Model = mps::model<3>;
   using Tank = mps::geometry::BoxTank<double>;
   const double target = double(st.range(0));
   const double ratio = double(st.range(1)) / 10.0;
@@ -148,8 +149,18 @@ BENCHMARK(Step<mps::delta_wc_mps_model<2>>)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);
-BENCHMARK(Step3D)
+BENCHMARK(Step3D<mps::model<3>>)
+    ->Name("Step3D")
     ->ArgsProduct({{100000, 1000000}, {21, 31}})
+    ->ArgNames({"N", "re_x10"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+// In 3D most of the tank's solid particles are dry (the diffusive scheme's
+// wall pressure walks only the lists of those with fluid in range).
+BENCHMARK(Step3D<mps::delta_wc_mps_model<3>>)
+    ->Name("StepDelta3D")
+    ->ArgsProduct({{100000, 1000000}, {31}})
     ->ArgNames({"N", "re_x10"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()

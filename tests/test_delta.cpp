@@ -2,16 +2,19 @@
 // fluid: the diffusion vanishes on still water in the hydrostatic state and
 // conserves the fluid's total number density; the continuity rate is the time
 // derivative of the number density sum; the extrapolation gives every
-// solid particle rho0 g x its depth under an exactly hydrostatic fluid; the
+// solid particle rho0 g x its depth under an exactly hydrostatic fluid, and
+// the formula's value to the solid particles a dam break wets as it runs; the
 // surface extrapolation gives the surface rows the pressure of their depth
 // (the lattice's layer ratios checked against a recount); still
 // water started hydrostatic stays at rest with the hydrostatic bed pressure; a restart is bit-identical (the
 // number density is state).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <vector>
 
 #include "mps/mps.hpp"
 
@@ -286,6 +289,60 @@ TEST_CASE("fluid-extrapolated walls: every solid particle reads rho0 g x its dep
   CHECK(dry > 0);
 }
 
+TEST_CASE("fluid-extrapolated walls: the solid particles the water reaches later read the extrapolation",
+          "[boundary][delta]") {
+  // The boundary finds the solid particles with fluid in their neighbour list
+  // once per list; a dam break wets the bed ahead of the column as it goes.
+  // Every solid particle's pressure is checked against the formula summed
+  // over all fluid particles (Adami et al. 2012, eq. 27; no moving walls).
+  const mps::geometry::DamBreak<double> d{.tank_length = 0.4, .tank_height = 0.3, .column_length = 0.1,
+                                          .column_height = 0.2};
+  auto p = still_params(0.01);
+  auto particles = d.prepare(p);
+  mps::Solver<Model> sim(std::move(particles), p);
+  auto& s = sim.state();
+  const auto& P = s.particles;
+  const double re = s.kernel.radius(), rho0 = s.eos.density();
+  const auto fluid_within = [&](std::size_t i) {
+    std::vector<std::size_t> f;
+    for (std::size_t j = 0; j < P.size(); ++j)
+      if (P.kind[j] == mps::Kind::Fluid && (P.x.col(Eigen::Index(j)) - P.x.col(Eigen::Index(i))).norm() < re)
+        f.push_back(j);
+    return f;
+  };
+  std::vector<std::int64_t> dry_at_start;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] != mps::Kind::Fluid && fluid_within(i).empty()) dry_at_start.push_back(P.id[i]);
+  std::sort(dry_at_start.begin(), dry_at_start.end());
+  sim.run_until(0.1);
+  mps::refresh_neighbors(s);
+  s.boundary.update_pressure(s);
+  int wetted = 0, positive = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] == mps::Kind::Fluid) continue;
+    const auto k = Eigen::Index(i);
+    double sum_w = 0, sum_p = 0;
+    Eigen::Vector2d sum_r = Eigen::Vector2d::Zero();
+    for (const std::size_t j : fluid_within(i)) {
+      const Eigen::Vector2d r = P.x.col(k) - P.x.col(Eigen::Index(j));
+      const double w = s.kernel(r.norm());
+      sum_w += w, sum_p += w * P.p[Eigen::Index(j)], sum_r += w * r;
+    }
+    const double expected = sum_w > 0 ? std::max(0.0, (sum_p + rho0 * s.params.gravity.dot(sum_r)) / sum_w) : 0.0;
+    INFO("solid particle id " << P.id[i] << " at (" << P.x.col(k).transpose() << ") m");
+    CHECK(P.p[k] == Approx(expected).margin(1e-9 * rho0 * 9.81 * 0.2));
+    if (sum_w > 0 && std::binary_search(dry_at_start.begin(), dry_at_start.end(), P.id[i])) {
+      ++wetted;
+      positive += P.p[k] > 0;
+    }
+  }
+  // The front has run some 9 cm along the bed: many solid particles dry at
+  // the start now have fluid within re, and most of them carry a pressure.
+  INFO(wetted << " solid particles wetted, " << positive << " with p > 0");
+  CHECK(wetted > 20);
+  CHECK(2 * positive > wetted);
+}
+
 TEST_CASE("delta-WC-MPS: still water started hydrostatic stays at rest with the hydrostatic bed pressure",
           "[pressure][delta][physics]") {
   auto sim = still_tank(still_params(0.02));
@@ -339,7 +396,12 @@ TEST_CASE("delta-WC-MPS: a restart continues bit-identically (the number density
   a.run_until(0.02);
   a.save_checkpoint(dir / "a.mpsc");
   a.run_until(0.04);
+  // Also into a solver that has run on: what it derived from its own
+  // neighbour list (the walls' wet flags) must not outlive the restore.
+  const bool ran_on = GENERATE(false, true);
+  INFO("restored after running to 0.03 s " << ran_on);
   auto b = make();
+  if (ran_on) b.run_until(0.03);
   b.restore(dir / "a.mpsc");
   b.run_until(0.04);
   CHECK(b.steps() == a.steps());

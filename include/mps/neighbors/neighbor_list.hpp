@@ -4,6 +4,7 @@
 // operators consume it. A full list: each pair appears once from each side.
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -14,6 +15,9 @@ namespace mps::neighbors {
 struct NeighborList {
   std::vector<Index> offset;  ///< size() + 1 entries
   std::vector<Index> index;   ///< neighbour indices, grouped by particle
+  /// Raised by every search each time it writes the list (0: never written),
+  /// so that what is derived from a list can tell whether it still holds.
+  std::uint64_t version = 0;
 
   [[nodiscard]] std::size_t size() const noexcept { return offset.empty() ? 0 : offset.size() - 1; }
   [[nodiscard]] std::size_t pairs() const noexcept { return index.size(); }
