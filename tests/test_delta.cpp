@@ -315,7 +315,12 @@ TEST_CASE("fluid-extrapolated walls: the solid particles the water reaches later
     if (P.kind[i] != mps::Kind::Fluid && fluid_within(i).empty()) dry_at_start.push_back(P.id[i]);
   std::sort(dry_at_start.begin(), dry_at_start.end());
   sim.run_until(0.1);
-  mps::refresh_neighbors(s);
+  // On to a step whose list the boundary had already seen and that still
+  // holds every pair within re at the step's end; the boundary once more there.
+  for (long builds = -1; builds != s.neighbors.builds() || s.neighbors.stale(P.x);) {
+    builds = s.neighbors.builds();
+    sim.step();
+  }
   s.boundary.update_pressure(s);
   int wetted = 0, positive = 0;
   for (std::size_t i = 0; i < P.size(); ++i) {

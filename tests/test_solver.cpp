@@ -1,5 +1,6 @@
-// The composed WC-MPS solver: still water, composition, parameter validation
-// and the run-time stops (Jafari Nodoushan et al. 2015, sec. 5-6).
+// The composed WC-MPS solver: still water, composition, parameter validation,
+// the wall and dummy particles' n and p as the water and a gate move, and the
+// run-time stops (Jafari Nodoushan et al. 2015, sec. 5-6).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -35,6 +36,27 @@ mps::Solver<Model> make(const mps::geometry::DamBreak<double>& d, double l0, mps
 }
 
 constexpr mps::boundary::Layers three_dummies{.wall = 1, .dummy = 3};
+
+// A 0.1 m x 0.1 m column in a 0.3 m tank at l0 = 0.01 m, and a plate of five
+// wall particles standing on the bed at x (moving wall 1), in a domain with
+// room for it to rise.
+struct PlateCase {
+  mps::geometry::DamBreak<double> d = column(0.1, 0.1, 0.3);
+  double l0 = 0.01;
+  std::vector<mps::Vec<2>> plate;
+  Params p = params_for(d, l0);
+
+  explicit PlateCase(double x) {
+    for (int k = 0; k < 5; ++k) plate.push_back(mps::Vec<2>(x, (k + 0.5) * l0));
+    p.domain_lo = mps::Vec<2>(-0.1, -0.1);
+    p.domain_hi = mps::Vec<2>(0.5, 1.0);
+  }
+  [[nodiscard]] mps::Particles<2> particles() const {
+    auto parts = d.build(l0, three_dummies);
+    parts.add(plate, mps::Kind::Wall, 1);
+    return parts;
+  }
+};
 
 double mean_fluid_speed(const mps::Particles<2>& P) {
   double s = 0;
@@ -206,18 +228,11 @@ TEST_CASE("reordering by cell applies one permutation to every field", "[solver]
 }
 
 TEST_CASE("a moving wall follows its prescribed velocity", "[solver][boundary]") {
-  const auto d = column(0.1, 0.1, 0.3);
-  const double l0 = 0.01;
-  auto parts = d.build(l0, three_dummies);
   // A plate of wall particles at x = 0.2 m, lifted at 1.5 m/s from t = 0.
-  std::vector<mps::Vec<2>> plate;
-  for (int k = 0; k < 5; ++k) plate.push_back(mps::Vec<2>(0.2, (k + 0.5) * l0));
-  parts.add(plate, mps::Kind::Wall, 1);
-  Params p = params_for(d, l0);
-  p.domain_lo = mps::Vec<2>(-0.1, -0.1);
-  p.domain_hi = mps::Vec<2>(0.5, 1.0);
+  const PlateCase c(0.2);
+  const double l0 = c.l0;
   mps::boundary::MovingWall<2> gate{.velocity = mps::Vec<2>(0, 1.5), .start = 0, .stop = 0.05};
-  mps::Solver<mps::model<2>> sim(std::move(parts), p, {gate});
+  mps::Solver<mps::model<2>> sim(c.particles(), c.p, {gate});
   sim.run_until(0.08);
   const auto& P = sim.particles();
   for (std::size_t i = 0; i < P.size(); ++i)
@@ -227,9 +242,67 @@ TEST_CASE("a moving wall follows its prescribed velocity", "[solver][boundary]")
       CHECK(P.x(1, Eigen::Index(i)) - y0 == Approx(1.5 * 0.05).margin(1.5 * sim.dt() * 1.01));
       CHECK(P.x(0, Eigen::Index(i)) == 0.2);
     }
-  auto orphan = d.build(l0, three_dummies);
-  orphan.add(plate, mps::Kind::Wall, 1);
-  CHECK_THROWS_WITH(mps::Solver<mps::model<2>>(std::move(orphan), p), Catch::Contains("follows moving wall 1"));
+  CHECK_THROWS_WITH(mps::Solver<mps::model<2>>(c.particles(), c.p), Catch::Contains("follows moving wall 1"));
+}
+
+TEST_CASE("wall + dummy particles: every solid particle's n and p are the formulas' as the water and a gate move",
+          "[solver][boundary]") {
+  // The solid particles far from the water and from anything moving are
+  // computed once per neighbour list and then left as they are; checked here
+  // against the formulas summed over all particles, after steps on which the
+  // list was not new, while the column spreads over the bed and a gate
+  // plate (wall particles) rises through the water.
+  const PlateCase c(0.12);
+  mps::boundary::MovingWall<2> gate{.velocity = mps::Vec<2>(0, 0.5), .start = 0, .stop = 0.2};
+  mps::Solver<mps::model<2>> sim(c.particles(), c.p, {gate});
+  auto& s = sim.state();
+  const auto& P = s.particles;
+  const double re = s.kernel.radius(), n0 = s.reference.n0;
+  const auto within = [&](std::size_t i, auto take) {
+    std::vector<std::size_t> out;
+    for (std::size_t j = 0; j < P.size(); ++j)
+      if (j != i && take(j) && (P.x.col(Eigen::Index(j)) - P.x.col(Eigen::Index(i))).norm() < re) out.push_back(j);
+    return out;
+  };
+  int checks = 0, wet_walls = 0, loaded_dummies = 0;
+  long last_builds = -1;
+  while (sim.time() < 0.12) {
+    sim.step();
+    // The boundary once more at the step's end positions, on a list it has
+    // already seen (and that still holds every pair within re).
+    const bool list_was_new = s.neighbors.builds() != last_builds;
+    last_builds = s.neighbors.builds();
+    if (list_was_new || sim.steps() % 25 != 0 || s.neighbors.stale(P.x)) continue;
+    s.boundary.update_pressure(s);
+    ++checks;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const auto k = Eigen::Index(i);
+      INFO("step " << sim.steps() << ", particle id " << P.id[i] << " (" << mps::to_string(P.kind[i]) << ") at ("
+                   << P.x.col(k).transpose() << ") m");
+      if (P.kind[i] == mps::Kind::Wall) {
+        double n = 0;
+        bool wet = false;
+        for (const std::size_t j : within(i, [](std::size_t) { return true; })) {
+          n += s.kernel((P.x.col(Eigen::Index(j)) - P.x.col(k)).norm());
+          wet = wet || P.kind[j] == mps::Kind::Fluid;
+        }
+        const double eos = s.eos.pressure(n / n0);
+        CHECK(P.n[k] == Approx(n).epsilon(1e-12));
+        CHECK(P.p[k] == Approx(s.free_surface.is_surface(n, n0) ? 0.0 : std::max(0.0, eos)).margin(1e-6));
+        wet_walls += wet;
+      } else if (P.kind[i] == mps::Kind::Dummy) {
+        double sum = 0;
+        const auto walls = within(i, [&](std::size_t j) { return P.kind[j] == mps::Kind::Wall; });
+        for (const std::size_t j : walls) sum += P.p[Eigen::Index(j)];
+        CHECK(P.p[k] == Approx(walls.empty() ? 0.0 : sum / double(walls.size())).margin(1e-6));
+        loaded_dummies += P.p[k] > 0;
+      }
+    }
+  }
+  INFO(checks << " checks, " << wet_walls << " wet walls, " << loaded_dummies << " dummies with p > 0, summed over them");
+  CHECK(checks >= 3);
+  CHECK(wet_walls > 100);
+  CHECK(loaded_dummies > 50);
 }
 
 TEST_CASE("geometry: blocks and tanks on the lattice", "[geometry]") {

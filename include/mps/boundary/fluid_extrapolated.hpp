@@ -25,17 +25,14 @@
 //    pressure, n0 EOS^-1(p) (it enters no sum).
 //  - With a scheme that solves for the wall particles' pressure (semi-implicit
 //    MPS), the walls keep that pressure and only the dummies are extrapolated.
-//
-// Most solid particles of a tank are dry (the walls above the water, the
-// dummy layers behind them): walking their neighbour lists every step for no
-// fluid was 11 % of a 3D diffusive run. The list holds every pair closer than
-// re + skin until it is rebuilt, so a solid particle with no fluid in its list
-// has none within re until then; which ones do is found once per list (one
-// byte a particle) and only those walk it.
+//  - As in WallAndDummy, a solid particle with no fluid in its neighbour
+//    list (which holds re + skin until it is rebuilt) reads 0 until the list
+//    is rebuilt: it is computed on the step the list is new, then left as it
+//    is (walking the many dry particles' lists every step was 11 % of a 3D
+//    diffusive run).
 
-#include <cstdint>
+#include <algorithm>
 #include <string_view>
-#include <vector>
 
 #include "mps/boundary/wall_and_dummy.hpp"
 
@@ -62,25 +59,16 @@ struct FluidExtrapolated : WallAndDummy {
       return kind[i] != Kind::Fluid && !St::pressure_type::solves(kind[i]);
     };
     const auto take = fluid(kind);
-    const auto& list = c.list;
-    if (wet_.size() != P.size() || wet_version_ != list.version) {
-      wet_.assign(P.size(), 0);
+    const bool fresh = new_list(c.list, P.size());
+    if (fresh) {
+      const auto& list = c.list;
       operators::for_each_target(P.size(), solid, [&](std::size_t i) {
-        for (const Index j : list[i])
-          if (take(static_cast<std::size_t>(j))) {
-            wet_[i] = 1;
-            break;
-          }
+        settled_[i] = std::none_of(list[i].begin(), list[i].end(), [&](Index j) { return take(std::size_t(j)); });
       });
-      wet_version_ = list.version;
     }
-    operators::for_each_target(P.size(), solid, [&](std::size_t i) {
+    const auto live = [&](std::size_t i) { return solid(i) && (fresh || !settled_[i]); };
+    operators::for_each_target(P.size(), live, [&](std::size_t i) {
       const auto k = static_cast<Eigen::Index>(i);
-      if (!wet_[i]) {
-        P.p[k] = 0;
-        P.n[k] = n_unloaded;
-        return;
-      }
       S sum_w = 0, sum_p = 0;
       Vec<D, S> sum_r = Vec<D, S>::Zero();
       c.for_each_pair(i, take, [&](const auto& pr) {
@@ -96,12 +84,6 @@ struct FluidExtrapolated : WallAndDummy {
       P.n[k] = p > S(0) ? n0 * s.eos.ratio(p) : n_unloaded;
     });
   }
-
- private:
-  // Per particle: 1 if its neighbour list (as of list version wet_version_)
-  // holds a fluid particle. A cache over the list, so not part of the value.
-  mutable std::vector<std::uint8_t> wet_;
-  mutable std::uint64_t wet_version_ = 0;
 };
 
 }  // namespace mps::boundary

@@ -25,14 +25,27 @@
 //    repulsion and leaves through the wall (seen at l0 = 0.04 m in the Zhou case).
 //  - Moving walls are advanced kinematically with their prescribed velocity.
 //  - Collision guard: a solid neighbour takes no impulse (share 1).
+//
+// Most solid particles of a tank are far from the water (the walls above it,
+// the dummy layers behind them), and walking their neighbour lists every step
+// was 30 % of a 3D WC-MPS run. The list holds every pair closer than re + skin
+// until it is rebuilt, so a solid particle with no fluid and nothing moving
+// in its list, or a dummy whose walls in its list are all such, keeps its n
+// and p until then: they are computed on the step the list is new and then
+// left as they are (settled_, one byte a particle). The solid particles' n
+// and p are the boundary's alone (the pressure schemes write the fluid's).
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <string_view>
+#include <vector>
 
 #include "mps/boundary/concept.hpp"
 #include "mps/core/error.hpp"
 #include "mps/core/parameter.hpp"
+#include "mps/neighbors/neighbor_list.hpp"
 #include "mps/operators/number_density.hpp"
 
 namespace mps::boundary {
@@ -88,7 +101,23 @@ struct WallAndDummy {
     const auto& kind = P.kind;
     const auto counted = participants<WallAndDummy, Use::number_density>(kind);
     constexpr bool walls_solved = St::pressure_type::solves(Kind::Wall);
-    operators::for_each_target(P.size(), [&](std::size_t i) { return !walls_solved && kind[i] == Kind::Wall; },
+    const bool fresh = new_list(c.list, P.size());
+    if (fresh && !walls_solved) {
+      const auto& motion = P.motion;
+      const auto& list = c.list;
+      operators::for_each_target(P.size(), [&](std::size_t i) { return kind[i] == Kind::Wall; }, [&](std::size_t i) {
+        settled_[i] = motion[i] == 0 && std::none_of(list[i].begin(), list[i].end(), [&](Index j) {
+                        return kind[std::size_t(j)] == Kind::Fluid || motion[std::size_t(j)] > 0;
+                      });
+      });
+      operators::for_each_target(P.size(), [&](std::size_t i) { return kind[i] == Kind::Dummy; }, [&](std::size_t i) {
+        settled_[i] = motion[i] == 0 && std::all_of(list[i].begin(), list[i].end(), [&](Index j) {
+                        return kind[std::size_t(j)] != Kind::Wall || settled_[std::size_t(j)];
+                      });
+      });
+    }
+    const auto live = [&](std::size_t i) { return fresh || !settled_[i]; };
+    operators::for_each_target(P.size(), [&](std::size_t i) { return !walls_solved && kind[i] == Kind::Wall && live(i); },
                                [&](std::size_t i) {
       operators::NumberDensitySum<S> ns;
       c.for_each_pair(i, counted, ns);
@@ -98,7 +127,7 @@ struct WallAndDummy {
       P.p[k] = s.free_surface.is_surface(ns.sum, n0) ? S(0) : (p > S(0) ? p : S(0));
     });
     const auto walls = [&](std::size_t j) { return kind[j] == Kind::Wall; };
-    operators::for_each_target(P.size(), [&](std::size_t i) { return kind[i] == Kind::Dummy; }, [&](std::size_t i) {
+    operators::for_each_target(P.size(), [&](std::size_t i) { return kind[i] == Kind::Dummy && live(i); }, [&](std::size_t i) {
       S sum = 0;
       int count = 0;
       c.for_each_within(i, c.w.radius(), walls, [&](Index j, const auto&, S) {
@@ -110,6 +139,22 @@ struct WallAndDummy {
       P.p[k] = count ? sum / S(count) : S(0);
     });
   }
+
+ protected:
+  /// Whether `list` is new since settled_ was marked (rebuilt, restored, or
+  /// never seen); if so, settled_ is reset to n zeros for this list.
+  bool new_list(const neighbors::NeighborList& list, std::size_t n) const {
+    if (settled_.size() == n && settled_version_ == list.version) return false;
+    settled_.assign(n, 0);
+    settled_version_ = list.version;
+    return true;
+  }
+
+  /// Per particle: 1 if its n and p stay as they are until the list (of
+  /// version settled_version_) is rebuilt. A cache over the list, not part
+  /// of the component's value.
+  mutable std::vector<std::uint8_t> settled_;
+  mutable std::uint64_t settled_version_ = 0;
 };
 
 }  // namespace mps::boundary
