@@ -253,8 +253,10 @@ TEST_CASE("wall + dummy particles: every solid particle's n and p are the formul
   // list was not new, while the column spreads over the bed and a gate
   // plate (wall particles) rises through the water.
   const PlateCase c(0.12);
+  auto p = c.p;
+  p.neighbors.reorder_every = 1;  // the particles renumbered at every list build too
   mps::boundary::MovingWall<2> gate{.velocity = mps::Vec<2>(0, 0.5), .start = 0, .stop = 0.2};
-  mps::Solver<mps::model<2>> sim(c.particles(), c.p, {gate});
+  mps::Solver<mps::model<2>> sim(c.particles(), p, {gate});
   auto& s = sim.state();
   const auto& P = s.particles;
   const double re = s.kernel.radius(), n0 = s.reference.n0;
@@ -301,6 +303,7 @@ TEST_CASE("wall + dummy particles: every solid particle's n and p are the formul
   }
   INFO(checks << " checks, " << wet_walls << " wet walls, " << loaded_dummies << " dummies with p > 0, summed over them");
   CHECK(checks >= 3);
+  CHECK(s.neighbors.reorders() > 3);
   CHECK(wet_walls > 100);
   CHECK(loaded_dummies > 50);
 }

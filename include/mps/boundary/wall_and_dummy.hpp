@@ -32,8 +32,10 @@
 // until it is rebuilt, so a solid particle with no fluid and nothing moving
 // in its list, or a dummy whose walls in its list are all such, keeps its n
 // and p until then: they are computed on the step the list is new and then
-// left as they are (settled_, one byte a particle). The solid particles' n
-// and p are the boundary's alone (the pressure schemes write the fluid's).
+// left as they are (settled_, one byte a particle). The other dummies read
+// their walls from a list of them made once per neighbour list (4 bytes a
+// particle and 4 for each wall in such a dummy's list). The solid particles'
+// n and p are the boundary's alone (the pressure schemes write the fluid's).
 
 #include <algorithm>
 #include <array>
@@ -126,14 +128,38 @@ struct WallAndDummy {
       const S p = s.eos.pressure(ns.sum / n0);
       P.p[k] = s.free_surface.is_surface(ns.sum, n0) ? S(0) : (p > S(0) ? p : S(0));
     });
+    const auto is_dummy = [&](std::size_t i) { return kind[i] == Kind::Dummy; };
+    const auto unsettled_dummy = [&](std::size_t i) { return kind[i] == Kind::Dummy && !settled_[i]; };
+    if (fresh) {
+      // The walls in each unsettled dummy's list, in list order: on the steps
+      // after this one its pass reads these instead of the whole list (a
+      // tenth of it in 3D).
+      const auto& list = c.list;
+      const auto is_wall = [&](Index j) { return kind[std::size_t(j)] == Kind::Wall; };
+      auto& off = dummy_walls_.offset;
+      off.assign(P.size() + 1, 0);
+      operators::for_each_target(P.size(), unsettled_dummy, [&](std::size_t i) {
+        off[i + 1] = static_cast<Index>(std::count_if(list[i].begin(), list[i].end(), is_wall));
+      });
+      for (std::size_t i = 0; i < P.size(); ++i) off[i + 1] += off[i];
+      dummy_walls_.index.resize(std::size_t(off.back()));
+      operators::for_each_target(P.size(), unsettled_dummy, [&](std::size_t i) {
+        std::copy_if(list[i].begin(), list[i].end(), dummy_walls_.index.begin() + off[i], is_wall);
+      });
+    }
+    const typename St::context_type own_walls{c.x, dummy_walls_, c.w, c.n0, c.lambda};
     const auto walls = [&](std::size_t j) { return kind[j] == Kind::Wall; };
-    operators::for_each_target(P.size(), [&](std::size_t i) { return kind[i] == Kind::Dummy && live(i); }, [&](std::size_t i) {
+    operators::for_each_target(P.size(), [&](std::size_t i) { return is_dummy(i) && live(i); }, [&](std::size_t i) {
       S sum = 0;
       int count = 0;
-      c.for_each_within(i, c.w.radius(), walls, [&](Index j, const auto&, S) {
+      const auto add = [&](Index j, const auto&, S) {
         sum += P.p[j];
         ++count;
-      });
+      };
+      if (fresh)
+        c.for_each_within(i, c.w.radius(), walls, add);
+      else
+        own_walls.for_each_within(i, c.w.radius(), operators::All{}, add);
       const auto k = static_cast<Eigen::Index>(i);
       P.n[k] = 0;
       P.p[k] = count ? sum / S(count) : S(0);
@@ -155,6 +181,11 @@ struct WallAndDummy {
   /// of the component's value.
   mutable std::vector<std::uint8_t> settled_;
   mutable std::uint64_t settled_version_ = 0;
+
+ private:
+  /// Each dummy's walls in the neighbour list of version settled_version_
+  /// (empty rows for the other kinds).
+  mutable neighbors::NeighborList dummy_walls_;
 };
 
 }  // namespace mps::boundary
