@@ -183,8 +183,9 @@ struct WallAndDummy {
   mutable std::uint64_t settled_version_ = 0;
 
  private:
-  /// Each dummy's walls in the neighbour list of version settled_version_
-  /// (empty rows for the other kinds).
+  /// Each unsettled dummy's walls in the neighbour list of version
+  /// settled_version_ (empty rows for every other particle, settled dummies
+  /// included: their n and p are not recomputed until the list is new).
   mutable neighbors::NeighborList dummy_walls_;
 };
 
