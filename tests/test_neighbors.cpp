@@ -2,8 +2,10 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "mps/neighbors/brute_force.hpp"
 #include "mps/neighbors/cell_list.hpp"
@@ -186,6 +188,25 @@ TEMPLATE_TEST_CASE_SIG("cell list edge cases: faces, empty cells, one cell", "[n
     NeighborList nl;
     CHECK_THROWS_AS(cells.neighbor_list(x, 0.2, nl), mps::InvalidArgument);
   }
+}
+
+TEMPLATE_TEST_CASE_SIG("every write of any list gets a version no list has had", "[neighbors]", ((int D), D), 2, 3) {
+  // What is derived from a list is kept with its version (the boundary's
+  // settled particles): two lists, each written as often, must not share one.
+  const auto x = random_points<D>(200, 1.0, 5);
+  mps::neighbors::CellList<D> cells(mps::Vec<D>::Zero(), mps::Vec<D>::Constant(1.0), 0.1);
+  cells.build(x);
+  NeighborList a, b;
+  CHECK(a.version == 0);
+  std::vector<std::uint64_t> seen;
+  for (int k = 0; k < 3; ++k) {
+    cells.neighbor_list(x, 0.1, a);
+    seen.push_back(a.version);
+    mps::neighbors::brute_force<D>(x, 0.1, b);
+    seen.push_back(b.version);
+  }
+  for (std::size_t k = 1; k < seen.size(); ++k) CHECK(seen[k] > seen[k - 1]);
+  CHECK(seen.front() > 0);
 }
 
 TEMPLATE_TEST_CASE_SIG("the Verlet list holds every pair within re + skin, those within re first", "[neighbors]",

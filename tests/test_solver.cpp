@@ -58,6 +58,51 @@ struct PlateCase {
   }
 };
 
+// Checks every solid particle's n and p against the formulas summed over all
+// particles at the current positions (WallAndDummy: a wall's n is the sum of
+// w over every particle within re and p the EOS's, 0 on the free surface and
+// clamped at 0; a dummy's p is the mean of the walls within re); returns how
+// many walls had fluid within re and how many dummies read p > 0.
+struct SolidCount {
+  int wet_walls = 0, loaded_dummies = 0;
+};
+template <class St>
+SolidCount check_solid_formulas(const St& s, long step) {
+  const auto& P = s.particles;
+  const double re = s.kernel.radius(), n0 = s.reference.n0;
+  const auto within = [&](std::size_t i, auto take) {
+    std::vector<std::size_t> out;
+    for (std::size_t j = 0; j < P.size(); ++j)
+      if (j != i && take(j) && (P.x.col(Eigen::Index(j)) - P.x.col(Eigen::Index(i))).norm() < re) out.push_back(j);
+    return out;
+  };
+  SolidCount counted;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const auto k = Eigen::Index(i);
+    INFO("step " << step << ", particle id " << P.id[i] << " (" << mps::to_string(P.kind[i]) << ") at ("
+                 << P.x.col(k).transpose() << ") m");
+    if (P.kind[i] == mps::Kind::Wall) {
+      double n = 0;
+      bool wet = false;
+      for (const std::size_t j : within(i, [](std::size_t) { return true; })) {
+        n += s.kernel((P.x.col(Eigen::Index(j)) - P.x.col(k)).norm());
+        wet = wet || P.kind[j] == mps::Kind::Fluid;
+      }
+      const double eos = s.eos.pressure(n / n0);
+      CHECK(P.n[k] == Approx(n).epsilon(1e-12));
+      CHECK(P.p[k] == Approx(s.free_surface.is_surface(n, n0) ? 0.0 : std::max(0.0, eos)).margin(1e-6));
+      counted.wet_walls += wet;
+    } else if (P.kind[i] == mps::Kind::Dummy) {
+      double sum = 0;
+      const auto walls = within(i, [&](std::size_t j) { return P.kind[j] == mps::Kind::Wall; });
+      for (const std::size_t j : walls) sum += P.p[Eigen::Index(j)];
+      CHECK(P.p[k] == Approx(walls.empty() ? 0.0 : sum / double(walls.size())).margin(1e-6));
+      counted.loaded_dummies += P.p[k] > 0;
+    }
+  }
+  return counted;
+}
+
 double mean_fluid_speed(const mps::Particles<2>& P) {
   double s = 0;
   std::size_t n = 0;
@@ -258,15 +303,8 @@ TEST_CASE("wall + dummy particles: every solid particle's n and p are the formul
   mps::boundary::MovingWall<2> gate{.velocity = mps::Vec<2>(0, 0.5), .start = 0, .stop = 0.2};
   mps::Solver<mps::model<2>> sim(c.particles(), p, {gate});
   auto& s = sim.state();
-  const auto& P = s.particles;
-  const double re = s.kernel.radius(), n0 = s.reference.n0;
-  const auto within = [&](std::size_t i, auto take) {
-    std::vector<std::size_t> out;
-    for (std::size_t j = 0; j < P.size(); ++j)
-      if (j != i && take(j) && (P.x.col(Eigen::Index(j)) - P.x.col(Eigen::Index(i))).norm() < re) out.push_back(j);
-    return out;
-  };
-  int checks = 0, wet_walls = 0, loaded_dummies = 0;
+  int checks = 0;
+  SolidCount counted;
   long last_builds = -1;
   while (sim.time() < 0.12) {
     sim.step();
@@ -274,38 +312,44 @@ TEST_CASE("wall + dummy particles: every solid particle's n and p are the formul
     // already seen (and that still holds every pair within re).
     const bool list_was_new = s.neighbors.builds() != last_builds;
     last_builds = s.neighbors.builds();
-    if (list_was_new || sim.steps() % 25 != 0 || s.neighbors.stale(P.x)) continue;
+    if (list_was_new || sim.steps() % 25 != 0 || s.neighbors.stale(s.particles.x)) continue;
     s.boundary.update_pressure(s);
     ++checks;
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      const auto k = Eigen::Index(i);
-      INFO("step " << sim.steps() << ", particle id " << P.id[i] << " (" << mps::to_string(P.kind[i]) << ") at ("
-                   << P.x.col(k).transpose() << ") m");
-      if (P.kind[i] == mps::Kind::Wall) {
-        double n = 0;
-        bool wet = false;
-        for (const std::size_t j : within(i, [](std::size_t) { return true; })) {
-          n += s.kernel((P.x.col(Eigen::Index(j)) - P.x.col(k)).norm());
-          wet = wet || P.kind[j] == mps::Kind::Fluid;
-        }
-        const double eos = s.eos.pressure(n / n0);
-        CHECK(P.n[k] == Approx(n).epsilon(1e-12));
-        CHECK(P.p[k] == Approx(s.free_surface.is_surface(n, n0) ? 0.0 : std::max(0.0, eos)).margin(1e-6));
-        wet_walls += wet;
-      } else if (P.kind[i] == mps::Kind::Dummy) {
-        double sum = 0;
-        const auto walls = within(i, [&](std::size_t j) { return P.kind[j] == mps::Kind::Wall; });
-        for (const std::size_t j : walls) sum += P.p[Eigen::Index(j)];
-        CHECK(P.p[k] == Approx(walls.empty() ? 0.0 : sum / double(walls.size())).margin(1e-6));
-        loaded_dummies += P.p[k] > 0;
-      }
-    }
+    const auto c_step = check_solid_formulas(s, sim.steps());
+    counted.wet_walls += c_step.wet_walls;
+    counted.loaded_dummies += c_step.loaded_dummies;
   }
-  INFO(checks << " checks, " << wet_walls << " wet walls, " << loaded_dummies << " dummies with p > 0, summed over them");
+  INFO(checks << " checks, " << counted.wet_walls << " wet walls, " << counted.loaded_dummies
+                << " dummies with p > 0, summed over them");
   CHECK(checks >= 3);
   CHECK(s.neighbors.reorders() > 3);
-  CHECK(wet_walls > 100);
-  CHECK(loaded_dummies > 50);
+  CHECK(counted.wet_walls > 100);
+  CHECK(counted.loaded_dummies > 50);
+}
+
+TEST_CASE("wall + dummy particles: a boundary copied from another solver recomputes on this one's list",
+          "[solver][boundary]") {
+  // What the boundary derives from a neighbour list (the solid particles that
+  // stay as they are, the dummies' walls) is kept with the list's version,
+  // and no two lists written share one: a component copied from another
+  // solver, whose list was built as often but whose particles are numbered
+  // otherwise, does not take that solver's cache for this one's.
+  const PlateCase c(0.12);
+  auto pb = c.p;
+  pb.neighbors.reorder_every = 1;
+  mps::boundary::MovingWall<2> gate{.velocity = mps::Vec<2>(0, 0.5), .start = 0, .stop = 0.2};
+  mps::Solver<mps::model<2>> a(c.particles(), c.p, {gate}), b(c.particles(), pb, {gate});
+  auto& sb = b.state();
+  while (a.time() < 0.06) a.step();
+  while (sb.neighbors.builds() < a.state().neighbors.builds()) b.step();
+  REQUIRE(sb.neighbors.builds() == a.state().neighbors.builds());
+  REQUIRE(sb.neighbors.reorders() > a.state().neighbors.reorders());
+  REQUIRE_FALSE(sb.neighbors.stale(sb.particles.x));
+  sb.boundary = a.state().boundary;
+  sb.boundary.update_pressure(sb);
+  const auto counted = check_solid_formulas(sb, b.steps());
+  CHECK(counted.wet_walls > 20);
+  CHECK(counted.loaded_dummies > 10);
 }
 
 TEST_CASE("geometry: blocks and tanks on the lattice", "[geometry]") {

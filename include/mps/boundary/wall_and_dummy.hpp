@@ -167,8 +167,9 @@ struct WallAndDummy {
   }
 
  protected:
-  /// Whether `list` is new since settled_ was marked (rebuilt, restored, or
-  /// never seen); if so, settled_ is reset to n zeros for this list.
+  /// Whether `list` is new since settled_ was marked (rebuilt, restored,
+  /// never seen, or another list: no two writes of lists share a version,
+  /// neighbors::next_version()); if so, settled_ is reset to n zeros for it.
   bool new_list(const neighbors::NeighborList& list, std::size_t n) const {
     if (settled_.size() == n && settled_version_ == list.version) return false;
     settled_.assign(n, 0);

@@ -58,7 +58,7 @@ void brute_force(const VecField<D, S>& x, S radius, NeighborList& out) {
       lists[j].push_back(i);
     }
   for (auto& l : lists) std::sort(l.begin(), l.end());
-  ++out.version;
+  out.version = next_version();
   out.offset.assign(n + 1, 0);
   out.index.clear();
   for (std::size_t i = 0; i < n; ++i) {

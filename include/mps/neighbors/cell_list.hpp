@@ -159,7 +159,7 @@ class CellList {
       throw InvalidArgument("CellList::neighbor_list: radius must be in (0, search size]");
     const auto n = static_cast<std::size_t>(x.cols());
     if (n != cell_of_.size()) throw InvalidArgument("CellList::neighbor_list: positions differ from the last build()");
-    ++out.version;
+    out.version = next_version();
     const S r2 = radius * radius;
     // The list `out` held before, if it is one of these n points: its counts
     // size each thread's part of the new one.

@@ -3,6 +3,7 @@
 // index[offset[i] .. offset[i+1]). Every search in this folder produces one; the
 // operators consume it. A full list: each pair appears once from each side.
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -12,11 +13,21 @@
 
 namespace mps::neighbors {
 
+/// A version that no list written in this program has had before (1, 2, ...;
+/// one counter per program or Python module, which holds its own copy).
+inline std::uint64_t next_version() noexcept {
+  static std::atomic<std::uint64_t> last{0};
+  return ++last;
+}
+
 struct NeighborList {
   std::vector<Index> offset;  ///< size() + 1 entries
   std::vector<Index> index;   ///< neighbour indices, grouped by particle
-  /// Raised by every search each time it writes the list (0: never written),
-  /// so that what is derived from a list can tell whether it still holds.
+  /// Set by every search each time it writes the list, to next_version()
+  /// (0: never written), so that what is derived from a list can tell whether
+  /// it still holds. No two writes of any lists share a version, so a cache
+  /// carried to another list (a component copied between solvers, a list
+  /// replaced by a new one) is never taken for that list's.
   std::uint64_t version = 0;
 
   [[nodiscard]] std::size_t size() const noexcept { return offset.empty() ? 0 : offset.size() - 1; }
