@@ -6,6 +6,7 @@
 #include <cmath>
 #include <array>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -526,6 +527,88 @@ TEST_CASE("collision guard: approaching pairs closer than 0.6 l0 rebound with th
   // 0.7 l0 apart, approaching: left alone this step.
   CHECK(u(3).x() == Approx(1).margin(1e-12));
   CHECK(u(4).x() == Approx(-1).margin(1e-12));
+}
+
+TEST_CASE("particle shifting: interior particles move by -A l0^2 <grad C>, away from crowding; the surface stays",
+          "[solver][shifting]") {
+  // Lind et al. (2012), eq. 11: dr_i = -A l0^2 (d/n0) sum_j r_ij w_ij / r_ij^2
+  // over every particle the number density counts, for n_i >= threshold n0.
+  // From rest without gravity the prediction moves nothing but the shift, and
+  // the pressure of the disturbed arrangement moves a particle by about
+  // dt^2 |grad p| / rho, 1e-8 l0 at C = 1e-3: the step is the shift alone.
+  const double l0 = 0.01, A = 0.1;
+  const auto d = column(0.1, 0.1, 0.1);  // water across the whole tank
+  auto p = params_for(d, l0);
+  p.gravity = mps::Vec<2>::Zero();
+  p.integrator.courant = 1e-3;
+  p.integrator.shifting = A;
+  auto parts = d.build(l0, mps::model<2>::boundary::layers(p.re_over_l0 * l0, l0));
+  std::size_t pushed = 0;  // the interior particle nearest (0.05, 0.05), moved 0.1 l0 towards +x
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    if (parts.kind[i] == mps::Kind::Fluid &&
+        (parts.x.col(Eigen::Index(i)) - mps::Vec<2>(0.05, 0.05)).norm() <
+            (parts.x.col(Eigen::Index(pushed)) - mps::Vec<2>(0.05, 0.05)).norm())
+      pushed = i;
+  parts.x(0, Eigen::Index(pushed)) += 0.1 * l0;
+  const std::int64_t pushed_id = parts.id[pushed];
+  const mps::Vec<2> right = parts.x.col(Eigen::Index(pushed)) + mps::Vec<2>(0.9 * l0, 0);  // its crowded neighbour
+  mps::Solver<mps::model<2>> sim(std::move(parts), p);
+
+  // The expected displacement of each fluid particle, by id, summed over all particles.
+  const auto& s = sim.state();
+  const auto& P0 = s.particles;
+  const double re = s.kernel.radius(), n0 = s.reference.n0;
+  std::map<std::int64_t, mps::Vec<2>> start, expect;
+  std::int64_t right_id = -1;
+  int shifted = 0, surface = 0;
+  double largest = 0;
+  for (std::size_t i = 0; i < P0.size(); ++i) {
+    if (P0.kind[i] != mps::Kind::Fluid) continue;
+    const mps::Vec<2> xi = P0.x.col(Eigen::Index(i));
+    if ((xi - right).norm() < 1e-9) right_id = P0.id[i];
+    double count = 0;
+    mps::Vec<2> toward = mps::Vec<2>::Zero();
+    for (std::size_t j = 0; j < P0.size(); ++j) {
+      const mps::Vec<2> r = P0.x.col(Eigen::Index(j)) - xi;
+      const double dist = r.norm();
+      if (j == i || dist >= re) continue;
+      count += s.kernel(dist);
+      toward += s.kernel(dist) / (dist * dist) * r;
+    }
+    const bool interior = count >= p.integrator.shifting_threshold * n0;
+    const mps::Vec<2> dr = interior ? mps::Vec<2>(-A * l0 * l0 * 2 / n0 * toward) : mps::Vec<2>::Zero();
+    shifted += interior && dr.norm() > 1e-4 * l0;
+    surface += !interior;
+    largest = std::max(largest, dr.norm());
+    start[P0.id[i]] = xi;
+    expect[P0.id[i]] = xi + dr;
+  }
+  REQUIRE(right_id >= 0);
+  INFO(shifted << " particles shifted by more than 1e-4 l0, " << surface << " surface particles; largest shift "
+               << largest / l0 << " l0");
+  REQUIRE(shifted >= 8);
+  REQUIRE(surface >= 10);
+
+  sim.step();
+  const auto& P = sim.particles();
+  double worst = 0, surface_moved = 0;
+  mps::Vec<2> moved_pushed = mps::Vec<2>::Zero(), moved_right = mps::Vec<2>::Zero();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != mps::Kind::Fluid) continue;
+    const auto id = P.id[i];
+    const mps::Vec<2> x = P.x.col(Eigen::Index(i));
+    worst = std::max(worst, (x - expect.at(id)).norm());
+    if (expect.at(id) == start.at(id)) surface_moved = std::max(surface_moved, (x - start.at(id)).norm());
+    if (id == pushed_id) moved_pushed = x - start.at(id);
+    if (id == right_id) moved_right = x - start.at(id);
+  }
+  INFO("worst departure from the formula " << worst / l0 << " l0; a surface particle moved " << surface_moved / l0
+                                           << " l0");
+  CHECK(worst <= 1e-4 * largest);
+  CHECK(surface_moved <= 1e-4 * largest);
+  // The pushed particle goes back towards its site, the one it crowds away from it.
+  CHECK(moved_pushed.x() < -0.1 * largest);
+  CHECK(moved_right.x() > 0.1 * largest);
 }
 
 TEST_CASE("single precision: model<2, float> runs a dam break and follows double's", "[solver][float]") {

@@ -70,6 +70,9 @@ struct State {
   /// semi-implicit scheme's density diffusion; zero for the others) [-]
   ScalarField<S> dn;
   VecField<D, S> work;  ///< per-particle vector workspace (accelerations, corrections)
+  /// The particle shifting's displacement in the step under way [m]; sized by
+  /// an integrator that shifts, empty otherwise.
+  VecField<D, S> shift;
   /// Per-thread workspace of the integrator: (i, j) index pairs, flattened.
   std::vector<std::vector<Index>> close_pairs;
 

@@ -4,6 +4,7 @@
 //
 //  prediction   u* = u + dt [ <lap (nu u)> + g ]                   (eq. 14-15)
 //               x* = x + dt u*                                     (eq. 16)
+//                    (+ dr, the optional particle shifting)
 //  pressure     the model's pressure scheme: P.n, P.p of the fluid at x*,
 //               then the boundary's particles
 //  correction   u' = -(dt/rho0) <grad p>  (minimum form, Koshizuka et al. 1998)
@@ -42,6 +43,7 @@
 #include <limits>
 #include <sstream>
 #include <string_view>
+#include <type_traits>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -85,12 +87,13 @@ struct FractionalStep {
     /// plain minimum form).
     bool corrected_gradient = false;
     /// Particle shifting (Fickian, after Lind et al. 2012, J. Comput. Phys.
-    /// 231:1499, eq. 11): at the end of a step each interior fluid particle
-    /// moves by dr_i = -A l0^2 <grad C>_i, <grad C>_i = d/n0 sum_j r_ij w_ij / r_ij^2
+    /// 231:1499, eq. 11): each interior fluid particle moves by
+    /// dr_i = -A l0^2 <grad C>_i, <grad C>_i = d/n0 sum_j r_ij w_ij / r_ij^2
     /// (the MPS gradient of the particle concentration), away from where
-    /// particles crowd. Interior: number density >= shifting_threshold n0, so
-    /// particles at and near the free surface (whose concentration gradient is
-    /// the surface itself) are not moved. 0 switches it off.
+    /// particles crowd, once a step, from the arrangement a step ends with.
+    /// Interior: number density >= shifting_threshold n0, so particles at and
+    /// near the free surface (whose concentration gradient is the surface
+    /// itself) are not moved. 0 switches it off.
     double shifting = 0;
     double shifting_threshold = 0.99;
 
@@ -234,31 +237,59 @@ struct FractionalStep {
     const auto artificial = boundary::participants<B, Use::artificial_viscosity>(kind);
     const auto gradient = boundary::participants<B, Use::velocity_gradient>(kind);
     constexpr bool turbulent = St::turbulence_type::enabled;
-    const auto either = [&](std::size_t j) { return viscous(j) || (turbulent && gradient(j)); };
     // One pass over the pairs at x^n: the eddy viscosity's velocity gradient and
     // the viscous Laplacians read the same neighbours and velocities, and
-    // nu_t,i enters only particle i's own viscous term.
-    operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
-      auto grad = s.turbulence.pair_term(P.u, i);
-      operators::LaplacianSum<VecField<D, S>> lap(P.u, i), lap_art(P.u, i);
-      c.for_each_pair(i, either, [&](const auto& p) {
-        if constexpr (turbulent)
-          if (gradient(p.j)) grad(p);
-        if (viscous(p.j)) {
-          lap(p);
-          if (artificial(p.j)) lap_art(p);
-        }
+    // nu_t,i enters only particle i's own viscous term. The particle shifting
+    // (parameters::shifting) reads the same pairs too, so it is summed here,
+    // from the arrangement the last step ended with, and moves the particle
+    // with the prediction: the displacement it would have had at the end of
+    // the last step, without a pass of its own (the viscous terms are read one
+    // shift earlier).
+    const auto counted = boundary::participants<B, Use::number_density>(kind);
+    const S shift_scale = -S(prm.shifting) * l0 * l0 * operators::gradient_scale<D>(n0);
+    const S interior = S(prm.shifting_threshold) * n0;
+    const auto predict = [&]<bool Shift>(std::bool_constant<Shift>) {
+      if constexpr (Shift)
+        if (s.shift.cols() != P.x.cols()) s.shift.resize(D, P.x.cols());
+      const auto either = [&](std::size_t j) {
+        return viscous(j) || (turbulent && gradient(j)) || (Shift && counted(j));
+      };
+      operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
+        auto grad = s.turbulence.pair_term(P.u, i);
+        operators::LaplacianSum<VecField<D, S>> lap(P.u, i), lap_art(P.u, i);
+        S count = 0;
+        Vec<D, S> toward = Vec<D, S>::Zero();
+        c.for_each_pair(i, either, [&](const auto& p) {
+          if constexpr (turbulent)
+            if (gradient(p.j)) grad(p);
+          if (viscous(p.j)) {
+            lap(p);
+            if (artificial(p.j)) lap_art(p);
+          }
+          if constexpr (Shift)
+            if (counted(p.j)) {
+              count += p.w;
+              toward += (p.w / p.r2) * p.r;
+            }
+        });
+        const auto k = static_cast<Eigen::Index>(i);
+        const S nu_t = s.turbulence.eddy_viscosity(grad, n0, l0);
+        s.nu_t[k] = nu_t;
+        s.work.col(k) = dt * (lap_scale * ((nu0 + nu_t) * lap.sum + nu_art * lap_art.sum) + g);
+        if constexpr (Shift)
+          s.shift.col(k) = count >= interior ? Vec<D, S>(shift_scale * toward) : Vec<D, S>::Zero();
       });
-      const auto k = static_cast<Eigen::Index>(i);
-      const S nu_t = s.turbulence.eddy_viscosity(grad, n0, l0);
-      s.nu_t[k] = nu_t;
-      s.work.col(k) = dt * (lap_scale * ((nu0 + nu_t) * lap.sum + nu_art * lap_art.sum) + g);
-    });
-    operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
-      const auto k = static_cast<Eigen::Index>(i);
-      P.u.col(k) += s.work.col(k);
-      P.x.col(k) += dt * P.u.col(k);
-    });
+      operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
+        const auto k = static_cast<Eigen::Index>(i);
+        P.u.col(k) += s.work.col(k);
+        P.x.col(k) += dt * P.u.col(k);
+        if constexpr (Shift) P.x.col(k) += s.shift.col(k);
+      });
+    };
+    if (prm.shifting > 0)
+      predict(std::true_type{});
+    else
+      predict(std::false_type{});
     s.boundary.advance(s, dt);
 
     // --- pressure at the predicted positions ------------------------------
@@ -363,26 +394,6 @@ struct FractionalStep {
     }
     St::lap(T.collision, clock);
 
-    // --- particle shifting (Lind et al. 2012) -----------------------------
-    if (prm.shifting > 0) {
-      const S amount = -S(prm.shifting) * l0 * l0 * operators::gradient_scale<D>(n0);
-      const S interior = S(prm.shifting_threshold) * n0;
-      const auto counted = boundary::participants<B, Use::number_density>(kind);
-      operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
-        S count = 0;
-        Vec<D, S> toward = Vec<D, S>::Zero();
-        c.for_each_pair(i, counted, [&](const auto& p) {
-          count += p.w;
-          toward += (p.w / p.r2) * p.r;
-        });
-        s.work.col(static_cast<Eigen::Index>(i)) = count >= interior ? Vec<D, S>(amount * toward) : Vec<D, S>::Zero();
-      });
-      operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
-        const auto k = static_cast<Eigen::Index>(i);
-        P.x.col(k) += s.work.col(k);
-      });
-    }
-    St::lap(T.collision, clock);
     s.time += dt;
     ++s.step;
   }
