@@ -6,7 +6,8 @@
 // the formula's value to the solid particles a dam break wets as it runs; the
 // surface extrapolation gives the surface rows the pressure of their depth
 // (the lattice's layer ratios checked against a recount); still
-// water started hydrostatic stays at rest with the hydrostatic bed pressure; a restart is bit-identical (the
+// water started hydrostatic stays at rest with the hydrostatic bed pressure,
+// at the bed row and on a sensor on the bed; a restart is bit-identical (the
 // number density is state).
 #include <catch2/catch.hpp>
 
@@ -352,7 +353,7 @@ TEST_CASE("delta-WC-MPS: still water started hydrostatic stays at rest with the 
           "[pressure][delta][physics]") {
   auto sim = still_tank(still_params(0.02));
   const double rgH = kRho * kG * kH, l0 = 0.02;
-  double sum = 0, sum2 = 0;
+  double sum = 0, sum2 = 0, sensor = 0;
   int samples = 0;
   sim.every(0.005, [&](const auto& s) {
     if (s.time() < 0.25) return;
@@ -363,6 +364,8 @@ TEST_CASE("delta-WC-MPS: still water started hydrostatic stays at rest with the 
       if (P.kind[i] == mps::Kind::Fluid && P.x(1, Eigen::Index(i)) < l0) p += P.p[Eigen::Index(i)], ++bed;
     p /= bed;
     sum += p, sum2 += p * p, ++samples;
+    sensor += mps::probes::face_pressure(P, s.state().kernel, mps::Vec<2>(kWidth / 4, 0), mps::Vec<2>(3 * kWidth / 4, 0),
+                                         l0, s.reference().n0, mps::Vec<2>(0, 1));
   });
   sim.run_until(0.5);
   const auto& P = sim.particles();
@@ -374,11 +377,15 @@ TEST_CASE("delta-WC-MPS: still water started hydrostatic stays at rest with the 
       top = std::max(top, P.x(1, Eigen::Index(i)));
     }
   speed /= double(P.count(mps::Kind::Fluid));
+  sensor /= samples;
   INFO("bed mean " << mean / rgH << " rho g H, std " << sd / rgH << ", mean speed " << speed / std::sqrt(kG * kH)
-                   << " sqrt(gH), top row at " << top << " m");
+                   << " sqrt(gH), top row at " << top << " m, bed sensor " << sensor / rgH << " rho g H");
   // The surface particles carry p = 0 at their centres, so the bed row reads
   // rho g (top - l0/2) in equilibrium; the paper's WC-MPS gives 0.3 rho g H std here.
   CHECK(mean == Approx(kRho * kG * (top - l0 / 2)).epsilon(0.02));
+  // A sensor on the bed reads the same field at the bed itself, l0/2 deeper
+  // than the bed row (3.4 % of the reading here): rho g top.
+  CHECK(sensor == Approx(kRho * kG * top).epsilon(0.01));
   CHECK(sd <= 0.02 * rgH);
   CHECK(speed <= 0.01 * std::sqrt(kG * kH));
 }

@@ -245,6 +245,45 @@ TEST_CASE("pressure sensor: exact for a linear pressure field, on a one-sided wa
   CHECK(std::abs(shepard / sw - exact(0.2, 0.12)) > 10.0);
 }
 
+TEST_CASE("pressure sensor: a face whose pressure rises towards it reads the wall's side too", "[probes]") {
+  // Still water over a bed at y = 0: p = rho g (H - y), a gradient normal to
+  // the face, so every fluid particle's pressure is below the face's value and
+  // the fluid alone cannot bound it. The first wall layer (y = -l0/2) carries
+  // the pressure the fluid-extrapolated boundary gives it, rho g (H + l0/2);
+  // a dummy layer under it carries 0 (dummies bound nothing).
+  const double l0 = 0.01, rho_g = 1000 * 9.81, H = 0.2;
+  const Cubic<double> w(3.1 * l0);
+  const auto ref = mps::kernels::lattice_reference<2>(w, l0);
+  mps::Particles<2> P;
+  P.add(mps::geometry::fill_box<2, double>(mps::Vec<2>(0, 0), mps::Vec<2>(0.3, H), l0), mps::Kind::Fluid);
+  const auto walls = P.size();
+  P.add(mps::geometry::fill_box<2, double>(mps::Vec<2>(0, -l0), mps::Vec<2>(0.3, 0), l0), mps::Kind::Wall);
+  const auto dummies = P.size();
+  P.add(mps::geometry::fill_box<2, double>(mps::Vec<2>(0, -2 * l0), mps::Vec<2>(0.3, -l0), l0), mps::Kind::Dummy);
+  const auto set_walls = [&](double p_wall) {
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const auto c = Eigen::Index(i);
+      P.p[c] = i < walls ? rho_g * (H - P.x(1, c)) : i < dummies ? p_wall : 0.0;
+    }
+  };
+  const mps::Vec<2> a(0.1, 0), b(0.2, 0), up(0, 1);
+  set_walls(rho_g * (H + l0 / 2));
+  CHECK(mps::probes::face_pressure(P, w, a, b, l0, ref.n0, up) == Approx(rho_g * H).epsilon(1e-10));
+  // The wall particles bound the fit; they do not enter it.
+  set_walls(1e7);
+  CHECK(mps::probes::face_pressure(P, w, a, b, l0, ref.n0, up) == Approx(rho_g * H).epsilon(1e-10));
+  // A wall at 0 (as a dry one reads) leaves the fluid's own bounds: the
+  // reading stops at the lowest fluid row's pressure, l0/2 above the face.
+  set_walls(0.0);
+  CHECK(mps::probes::face_pressure(P, w, a, b, l0, ref.n0, up) == Approx(rho_g * (H - l0 / 2)).epsilon(1e-10));
+  // Wall particles in front of the face's plane (here: the face lowered
+  // under the wall layer, normal up) are not behind it and bound nothing.
+  set_walls(1e7);
+  const mps::Vec<2> below(0, -l0);
+  CHECK(mps::probes::face_pressure(P, w, mps::Vec<2>(a + below), mps::Vec<2>(b + below), l0, ref.n0, up) ==
+        Approx(rho_g * (H - l0 / 2)).epsilon(1e-10));
+}
+
 TEST_CASE("pressure sensor: a face reads the fluid in front of it, not the water over its edge", "[probes]") {
   // The front face x = 0.2 m (normal +x) of a block 0.15 m high: water in
   // front of it, x in [0.2, 0.4], with a linear field, and a layer over the

@@ -104,17 +104,25 @@ def save(fig, name):
 
 
 def hydrostatic_rows(side, label, out, r, l0, H=0.5):
-    """Still water (hydrostatic example, depth H): the bed pressure's mean
-    against rho g H and against the bed row's depth H - l0/2, its std, over
-    t in [0.5, 1] s ([0.1, 0.3] s with --quick), and the mean speed at the end."""
+    """Still water (hydrostatic example, depth H): the bed pressure read by a
+    sensor on the bed (the fluid pressure interpolated on its middle half),
+    its mean against rho g H and its std; the bed row's (the lowest fluid
+    particles', l0/2 above the bed) mean against rho g H and against its
+    depth H - l0/2, and its std; over t in [0.5, 1] s ([0.1, 0.3] s with
+    --quick), and the mean speed at the end."""
     p = mpsval.read_csv(os.path.join(out, "probes.csv"))
-    pb, g_h = p["p_bed_Pa"][p["t_s"] >= (0.1 if args.quick else 0.5)], RHO * G * H
+    sel, g_h = p["t_s"] >= (0.1 if args.quick else 0.5), RHO * G * H
+    pf, pb = p["p_bed_face_Pa"][sel], p["p_bed_Pa"][sel]
+    row(side, "%shydrostatic bed sensor mean / rho g H - 1, l0 = %g m" % (label, l0), pf.mean() / g_h - 1, r,
+        "t in [0.5, 1] s, sensor on the bed's middle half (target within 2 %)")
+    row(side, "%shydrostatic bed sensor std / rho g H, l0 = %g m" % (label, l0), pf.std() / g_h, r,
+        "t in [0.5, 1] s (target <= 3 %)")
     row(side, "%shydrostatic bed-pressure mean / rho g H - 1, l0 = %g m" % (label, l0), pb.mean() / g_h - 1, r,
-        "t in [0.5, 1] s (target within 2 %)")
+        "t in [0.5, 1] s, the bed row")
     row(side, "%shydrostatic bed-pressure mean / rho g (H - l0/2) - 1, l0 = %g m" % (label, l0),
         pb.mean() / (RHO * G * (H - l0 / 2)) - 1, r, "t in [0.5, 1] s, the bed row's depth")
     row(side, "%shydrostatic bed-pressure std / rho g H, l0 = %g m" % (label, l0), pb.std() / g_h, r,
-        "t in [0.5, 1] s (target <= 3 %)")
+        "t in [0.5, 1] s, the bed row (target <= 3 %)")
     row(side, "%shydrostatic mean speed at the end / sqrt(g H), l0 = %g m" % (label, l0),
         p["mean_speed_m_s"][-1] / math.sqrt(G * H), r, "at t = 1 s (target <= 0.5 %)")
 
