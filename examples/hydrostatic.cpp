@@ -41,8 +41,9 @@ int main(int argc, char** argv) {
           speed += P.u.col(c).norm();
           if (P.x(1, c) < l0) p_sum += P.p[c], ++bed;
         }
-        // The bed's inner face is y = 0; its middle half keeps the sensor re
-        // clear of the side walls' corners at any l0 the tank can hold.
+        // The bed's inner face is y = 0. Its middle half keeps the sensor's
+        // support clear of the side walls' corners while width / 4 > re
+        // (l0 < 0.08 m at the default 1 m width).
         const double face = mps::probes::face_pressure(P, s.state().kernel, V(S(width / 4), S(0)),
                                                        V(S(3 * width / 4), S(0)), S(l0), s.reference().n0, V(S(0), S(1)));
         return std::vector<double>{s.time(), bed ? p_sum / double(bed) : 0.0, face, speed / double(fluid)};
