@@ -74,6 +74,18 @@ step = np.where(ts_ < 0.5, 0.0, 1.0)
 expect("time_average of a step at the step", float(mpsval.time_average(ts_, step, 0.002)[500]), 0.75, 1e-9)
 expect("time_average of a step 2 ms before it", float(mpsval.time_average(ts_, step, 0.002)[498]), 0.0, 1e-12)
 
+# window_mean: the mean of the piecewise-linear signal, not of the samples. A
+# line sampled every 1 ms over [0, 0.1] s and every 4 ms after reads its value at
+# the window's middle (the samples' mean would lean towards the dense part); a
+# window reaching past the record is clipped to it; one outside it is nan.
+expect("window_mean of an unevenly sampled line", mpsval.window_mean(tu, 3 * tu + 1, 0.05, 0.25), 3 * 0.15 + 1, 1e-12)
+sel = (tu >= 0.05) & (tu <= 0.25)
+expect("the samples' mean of the same line differs", abs(float(np.mean((3 * tu + 1)[sel])) - (3 * 0.15 + 1)) > 0.01, True, 0)
+expect("window_mean clipped to the record", mpsval.window_mean(tu, 3 * tu + 1, 0.2, 0.5),
+       3 * (0.2 + tu[-1]) / 2 + 1, 1e-12)
+expect("window_mean of a step", mpsval.window_mean(ts_, step, 0.4, 0.6), 0.5 + 0.5 * 0.001 / 0.2, 1e-12)
+expect("window_mean outside the record", mpsval.window_mean(tu, tu, 0.5, 0.6), float("nan"))
+
 if failures:
     print("%d failed: %s" % (len(failures), ", ".join(failures)))
     sys.exit(1)

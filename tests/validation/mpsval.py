@@ -73,14 +73,35 @@ def time_average(t, y, window):
     [t - window/2, t + window/2], clipped to the record (the Kleefsman
     pressures are sampled every 1 ms in places and every 4 ms in others)."""
     t, y = np.asarray(t, float), np.asarray(y, float)
+    integral = _integral(t, y)
+    lo, hi = np.maximum(t - window / 2, t[0]), np.minimum(t + window / 2, t[-1])
+    return (integral(hi) - integral(lo)) / (hi - lo)
+
+
+def window_mean(t, y, a, b):
+    """Mean over [a, b] of the piecewise-linear signal sampled at times t,
+    evenly or not, [a, b] clipped to the record (nan if nothing is left). A
+    mean of the samples would weigh the Kleefsman record's 1 ms stretches
+    around each peak four times as much as its 4 ms ones (over t in [0.45,
+    0.6] s it reads P1 6.7 kPa against 6.3 kPa)."""
+    t, y = np.asarray(t, float), np.asarray(y, float)
+    lo, hi = max(a, t[0]), min(b, t[-1])
+    if not hi > lo:
+        return float("nan")
+    integral = _integral(t, y)
+    return float((integral(hi) - integral(lo)) / (hi - lo))
+
+
+def _integral(t, y):
+    """x -> the integral of the piecewise-linear signal (t, y) from t[0] to x,
+    exact, for x within the record."""
     area = np.concatenate([[0.0], np.cumsum(0.5 * (y[1:] + y[:-1]) * np.diff(t))])
 
-    def integral(x):  # of the piecewise-linear signal from t[0] to x, exact
+    def integral(x):
         k = np.clip(np.searchsorted(t, x, side="right") - 1, 0, len(t) - 2)
         return area[k] + 0.5 * (x - t[k]) * (y[k] + np.interp(x, t, y))
 
-    lo, hi = np.maximum(t - window / 2, t[0]), np.minimum(t + window / 2, t[-1])
-    return (integral(hi) - integral(lo)) / (hi - lo)
+    return integral
 
 
 def first_crossing(t, y, level):

@@ -614,8 +614,9 @@ if "float" in only:
 # Water heights H1-H4 (RMS error over the simulated part of t in [0, 6] s) and
 # the box pressures: P1's onset (first reading > 1 kPa; measured 0.396 s),
 # first peak (largest reading in t in [0.3, 0.6] s; measured 11.2 kPa at
-# 0.415 s), P1-P4 means over t in [0.6, 1.0] s, P5-P8 onset and means over
-# t in [2, 3] s; the surge's arrival at H3 and H2 (also in 2D, the same
+# 0.415 s), P1-P4 means over t in [0.45, 0.6] s and [0.6, 1.0] s (means of
+# the piecewise-linear signal, mpsval.window_mean: the record is sampled
+# unevenly), P5-P8 onset and means over t in [2, 3] s; the surge's arrival at H3 and H2 (also in 2D, the same
 # column without the box); the reservoir's level H4 and the returning wave
 # against 1D shallow water. The solver's probes read every 1 ms (the data's
 # interval).
@@ -637,10 +638,6 @@ if "kleefsman" in only:
         # t <= 20 ms (the measured H4 swings by +-4 mm in that time).
         return first_time(t, h < h[t <= 0.02].mean() - drop)
 
-    def window(t, p, a, b):
-        sel = (t >= a) & (t <= b)
-        return float(p[sel].mean()) if sel.any() else float("nan")
-
     def peak(t, p, a, b, window=0.0):
         # The largest reading in [a, b] and its time; with a window [s], of
         # the centred moving average over it (the same filter on the
@@ -651,7 +648,6 @@ if "kleefsman" in only:
         k = np.argmax(p[sel])
         return float(p[sel][k]), float(t[sel][k])
 
-    ref_peak5 = peak(ref_p["t_s"], ref_p["P1_Pa"], 0.3, 0.6, 0.005)
     # Positions in the data's x (from the box end): the column's face, H4, H3
     # and H2, P1's face of the box; the tank is 3.22 m long.
     face, gauge_x, p1_x = 1.992, {4: 2.638, 3: 1.488, 2: 0.992}, 0.8245
@@ -746,21 +742,31 @@ if "kleefsman" in only:
             row(side, "P1 first peak [Pa], %s" % tag, value, r,
                 "at t = %.3f s; measured 11.2 kPa at 0.415 s; sampled every %.3g ms" % (
                     at, 1e3 * float(np.median(np.diff(t)))))
-            value, at = peak(t, p["P1_Pa"], 0.3, 0.6, 0.005)
-            row(side, "P1 first peak of the 5 ms moving average [Pa], %s" % tag, value, r,
-                "at t = %.3f s; measured %.0f Pa at %.3f s, averaged alike" % ((at,) + ref_peak5))
+            # Averaged over 1 ms (the record's interval around its peaks) and
+            # over 5 ms, the same filter on both.
+            for ms in (1, 5):
+                value, at = peak(t, p["P1_Pa"], 0.3, 0.6, 1e-3 * ms)
+                row(side, "P1 first peak of the %d ms moving average [Pa], %s" % (ms, tag), value, r,
+                    "at t = %.3f s; measured %.0f Pa at %.3f s, averaged alike" % (
+                        (at,) + peak(ref_p["t_s"], ref_p["P1_Pa"], 0.3, 0.6, 1e-3 * ms)))
         for k in range(1, 5):
             name = "P%d_Pa" % k
+            # Just after the impact, before the flow over the box has settled
+            # (the record's P1-P4 are 5-6.3 kPa there, the issue's window
+            # [0.6, 1] s 3.1-3.7 kPa): what a run to 0.6 s can say.
+            if t[-1] >= 0.6:
+                row(side, "P%d mean over t in [0.45, 0.6] s [Pa], %s" % (k, tag), mpsval.window_mean(t, p[name], 0.45, 0.6),
+                    r, "measured %.0f Pa" % mpsval.window_mean(ref_p["t_s"], ref_p[name], 0.45, 0.6))
             if t[-1] >= 1.0:
-                row(side, "P%d mean over t in [0.6, 1] s [Pa], %s" % (k, tag), window(t, p[name], 0.6, 1.0), r,
-                    "measured %.0f Pa" % window(ref_p["t_s"], ref_p[name], 0.6, 1.0))
+                row(side, "P%d mean over t in [0.6, 1] s [Pa], %s" % (k, tag), mpsval.window_mean(t, p[name], 0.6, 1.0), r,
+                    "measured %.0f Pa" % mpsval.window_mean(ref_p["t_s"], ref_p[name], 0.6, 1.0))
         for k in range(5, 9):
             name = "P%d_Pa" % k
             if t[-1] >= 3.0:
                 row(side, "P%d onset (first > 1 kPa after 1 s) [s], %s" % (k, tag), onset(t, p[name], after=1.0), r,
                     "measured %.3f s" % onset(ref_p["t_s"], ref_p[name], after=1.0))
-                row(side, "P%d mean over t in [2, 3] s [Pa], %s" % (k, tag), window(t, p[name], 2.0, 3.0), r,
-                    "measured %.0f Pa" % window(ref_p["t_s"], ref_p[name], 2.0, 3.0))
+                row(side, "P%d mean over t in [2, 3] s [Pa], %s" % (k, tag), mpsval.window_mean(t, p[name], 2.0, 3.0), r,
+                    "measured %.0f Pa" % mpsval.window_mean(ref_p["t_s"], ref_p[name], 2.0, 3.0))
         fig, axes = plt.subplots(4, 2, figsize=(10, 9), sharex=True)
         for k in range(1, 9):
             ax = axes[(k - 1) % 4, (k - 1) // 4]
