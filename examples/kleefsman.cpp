@@ -1,6 +1,6 @@
 // The 3D dam break with an obstacle of Kleefsman et al. (2005), SPHERIC Test 2
-// (the MARIN experiment): tank 3.22 m x 1 m (walls 1.5 m high here; 1 m in the
-// experiment, open at the top), a water column 1.228 m long
+// (the MARIN experiment): tank 3.22 m x 1 m (walls 1.5 m high here unless
+// --tank-height says otherwise; 1 m in the experiment, open at the top), a water column 1.228 m long
 // over the full width and 0.55 m deep at the x = 3.22 m end, released at t = 0
 // against a box 0.161 m x 0.403 m x 0.161 m on the floor. Coordinates are the
 // experiment's: x from the tank wall at the box end towards the reservoir, y
@@ -24,7 +24,12 @@ int main(int argc, char** argv) {
   CLI::App cli("mps kleefsman: 3D dam break against a box, Kleefsman et al. (2005), SPHERIC Test 2");
   app::Setup3 setup(0.02, {.out = "out/kleefsman", .end_time = 6.0});
   setup.add_flags(cli);
-  double gate_speed = 0;
+  double gate_speed = 0, tank_height = 1.5;
+  cli.add_option("--tank-height", tank_height,
+                 "height of the tank's walls [m] (the experiment's: 1 m, open at the top; 1.5 m held the spray "
+                 "in to 6 s at l0 = 0.025 m, at 0.0125 m the first impact threw it over them at 0.85 s)")
+      ->check(mps::harness::positive("m"))
+      ->capture_default_str();
   cli.add_option("--gate-speed", gate_speed,
                  "lift the door at this upward speed [m/s] from t = 0 (0: instantaneous release; the data give none)")
       ->check(mps::harness::non_negative("m/s"))
@@ -35,9 +40,10 @@ int main(int argc, char** argv) {
       using Box = mps::geometry::BoxTank<double>::Box;
       using V = mps::Vec<3>;
       // The experiment's tank is 1 m high with an open roof. Its walls are
-      // 1.5 m high here: at l0 = 0.035 m the splash ran up a side wall to 1.15 m
-      // at t = 0.72 s and went over a 1 m wall.
-      c.tank = {.tank_length = 3.22, .tank_width = 1.0, .tank_height = 1.5};
+      // 1.5 m high here by default: at l0 = 0.035 m the splash ran up a side
+      // wall to 1.15 m at t = 0.72 s and went over a 1 m wall; at l0 = 0.0125 m
+      // the spray thrown up by the first impact went over 1.5 m walls at 0.85 s.
+      c.tank = {.tank_length = 3.22, .tank_width = 1.0, .tank_height = tank_height};
       c.tank.water = {Box{V(1.992, 0, 0), V(3.22, 1.0, 0.55)}};
       c.tank.gate_speed = gate_speed;  // a plate two spacings thick at x < 1.992 m
       c.tank.obstacles = {Box{V(0.6635, 0.2985, 0), V(0.8245, 0.7015, 0.161)}};

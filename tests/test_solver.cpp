@@ -3,6 +3,7 @@
 // run-time stops (Jafari Nodoushan et al. 2015, sec. 5-6).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <array>
 #include <filesystem>
@@ -222,6 +223,23 @@ TEST_CASE("run-time stops name the step, the time and the particle id", "[solver
     mps::Solver<mps::model<2>> sim(std::move(parts), p);
     CHECK_THROWS_WITH(sim.run_until(0.2), Catch::Contains("left the domain") && Catch::Contains("particle id 95") &&
                                               Catch::Contains("step "));
+  }
+  SECTION("fluid going over the top of a wall, and fluid inside one") {
+    Params p = params_for(d, l0);
+    auto parts = d.prepare(p);  // the fluid region and the walls' top (0.12 m) as built
+    REQUIRE(p.wall_top == Approx(0.12));
+    p.domain_lo = mps::Vec<2>(-0.5, -0.5);
+    p.domain_hi = mps::Vec<2>(0.7, 0.5);
+    const auto i = std::size_t(std::find(parts.kind.begin(), parts.kind.end(), mps::Kind::Fluid) - parts.kind.begin());
+    const auto id = std::to_string(parts.id[i]);
+    auto over = parts, inside = parts;
+    over.x.col(Eigen::Index(i)) = mps::Vec<2>(0.23, 0.15);  // beyond the right wall, above its top
+    inside.x.col(Eigen::Index(i)) = mps::Vec<2>(0.23, 0.05);  // in the right wall's layers
+    CHECK_THROWS_WITH((mps::Solver<mps::model<2>>(std::move(over), p)),
+                      Catch::Contains("went over the top of a wall at step 0") && Catch::Contains("particle id " + id) &&
+                          Catch::Contains("walls' top at 0.12 m"));
+    CHECK_THROWS_WITH((mps::Solver<mps::model<2>>(std::move(inside), p)),
+                      Catch::Contains("inside or behind a wall layer at step 0") && Catch::Contains("particle id " + id));
   }
   SECTION("a non-finite value") {
     auto parts = d.build(l0, three_dummies);

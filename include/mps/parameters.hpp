@@ -40,6 +40,9 @@ struct Parameters {
   Vec<D, S> domain_hi = Vec<D, S>::Constant(unset);                               ///< (unset: geometry::default_domain)
   Vec<D, S> fluid_lo = Vec<D, S>::Constant(-std::numeric_limits<S>::infinity());  ///< box fluid must stay in [m]
   Vec<D, S> fluid_hi = Vec<D, S>::Constant(std::numeric_limits<S>::infinity());   ///< (the walls' first layer)
+  /// Height of the walls' top [m] (last axis): fluid outside the fluid region
+  /// above it has gone over a wall, not into one (for the stop's message).
+  S wall_top = std::numeric_limits<S>::infinity();
 
   parameters_of<typename Model::kernel> kernel{};
   parameters_of<typename Model::eos> eos{};
@@ -164,6 +167,7 @@ void copy_shared(const Parameters<A>& from, Parameters<B>& to) {
   to.domain_hi = from.domain_hi.template cast<S>();
   to.fluid_lo = from.fluid_lo.template cast<S>();
   to.fluid_hi = from.fluid_hi.template cast<S>();
+  to.wall_top = S(from.wall_top);
 }
 
 }  // namespace mps

@@ -121,8 +121,8 @@ struct State {
 };
 
 /// Throws SimulationError naming the first particle outside the domain box,
-/// fluid outside the fluid region (inside or behind a wall layer), or with a
-/// non-finite position, velocity or pressure.
+/// fluid outside the fluid region (inside or behind a wall layer, or over a
+/// wall's top), or with a non-finite position, velocity or pressure.
 template <class Model>
 void check_particles(const State<Model>& s) {
   constexpr int D = Model::dimension;
@@ -146,6 +146,11 @@ void check_particles(const State<Model>& s) {
   if (!xi.allFinite() || !P.u.col(bad).allFinite() || !std::isfinite(P.p[bad]))
     m << "non-finite value at " << s.where(i) << ": x = (" << xi.transpose() << ") m, u = (" << P.u.col(bad).transpose()
       << ") m/s, p = " << P.p[bad] << " Pa";
+  else if ((xi.array() >= prm.domain_lo.array()).all() && (xi.array() <= prm.domain_hi.array()).all() &&
+           xi[D - 1] > prm.wall_top)
+    m << "fluid particle went over the top of a wall at " << s.where(i) << ": x = (" << xi.transpose()
+      << ") m, beyond the fluid region [(" << prm.fluid_lo.transpose() << "), (" << prm.fluid_hi.transpose()
+      << ")] m above the walls' top at " << prm.wall_top << " m (higher walls keep such spray in the tank)";
   else if ((xi.array() >= prm.domain_lo.array()).all() && (xi.array() <= prm.domain_hi.array()).all())
     m << "fluid particle inside or behind a wall layer at " << s.where(i) << ": x = (" << xi.transpose()
       << ") m, the fluid region is [(" << prm.fluid_lo.transpose() << "), (" << prm.fluid_hi.transpose() << ")] m";

@@ -248,6 +248,9 @@ struct BoxTank {
     return {V::Constant(-l0 / 2), V(top[0] + l0 / 2, top[1] + l0 / 2, std::numeric_limits<S>::infinity())};
   }
 
+  /// The walls' top as built (their height rounded to the lattice).
+  [[nodiscard]] S wall_top(S l0) const { return built_size(l0)[2]; }
+
   /// The gate's motion: upwards at gate_speed until its lower edge has risen
   /// by the tank height (then it stops, clear of the water); none without a gate.
   [[nodiscard]] std::vector<boundary::MovingWall<3, S>> moving_walls() const {

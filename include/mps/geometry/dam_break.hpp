@@ -154,6 +154,9 @@ struct DamBreak {
     const S length = std::round(tank_length / l0) * l0;
     return {Vec<2, S>(-l0 / 2, -l0 / 2), Vec<2, S>(length + l0 / 2, std::numeric_limits<S>::infinity())};
   }
+
+  /// The walls' top as built (their height rounded to the lattice).
+  [[nodiscard]] S wall_top(S l0) const { return std::round(tank_height / l0) * l0; }
 };
 
 }  // namespace mps::geometry

@@ -20,7 +20,7 @@ template <class Params>
 
 /// Fills in the case's expected maximum speed (Ritter's front speed of its
 /// water), the sound speed c0 = 10 x that speed unless set (Mach <= 0.1;
-/// Shakibaeinia & Jin 2010) and the fluid region in `p`; builds the particles
+/// Shakibaeinia & Jin 2010), the fluid region and the walls' top in `p`; builds the particles
 /// at p.spacing with the layers of `p`'s boundary, in the hydrostatic state
 /// if the case starts from it.
 template <class Case, class Params>
@@ -31,6 +31,7 @@ template <class Case, class Params>
   if constexpr (requires { p.eos.sound_speed; })
     if (std::isnan(p.eos.sound_speed)) p.eos.sound_speed = 10 * p.expected_max_speed;
   std::tie(p.fluid_lo, p.fluid_hi) = c.fluid_region(p.spacing);
+  if constexpr (requires { c.wall_top(p.spacing); }) p.wall_top = c.wall_top(p.spacing);
   auto particles = c.build(p.spacing, layers_for(p));
   if constexpr (requires { p.eos.density; })
     if (c.hydrostatic_start) c.set_hydrostatic(particles, p.spacing, S(p.eos.density) * p.gravity.norm());

@@ -178,7 +178,8 @@ io::JsonObject parameters_record(const Params& p) {
           .set("domain_lo_m", vec(p.domain_lo))
           .set("domain_hi_m", vec(p.domain_hi))
           .set("fluid_lo_m", vec(p.fluid_lo))
-          .set("fluid_hi_m", vec(p.fluid_hi));
+          .set("fluid_hi_m", vec(p.fluid_hi))
+          .set("wall_top_m", double(p.wall_top));
     }
     all.set(std::string(slot), o);
   });
