@@ -142,16 +142,16 @@ void check_particles(const State<Model>& s) {
   if (bad == n) return;
   const auto i = static_cast<std::size_t>(bad);
   const auto xi = P.x.col(bad);
+  const bool in_domain = (xi.array() >= prm.domain_lo.array()).all() && (xi.array() <= prm.domain_hi.array()).all();
   std::ostringstream m;
   if (!xi.allFinite() || !P.u.col(bad).allFinite() || !std::isfinite(P.p[bad]))
     m << "non-finite value at " << s.where(i) << ": x = (" << xi.transpose() << ") m, u = (" << P.u.col(bad).transpose()
       << ") m/s, p = " << P.p[bad] << " Pa";
-  else if ((xi.array() >= prm.domain_lo.array()).all() && (xi.array() <= prm.domain_hi.array()).all() &&
-           xi[D - 1] > prm.wall_top)
+  else if (in_domain && xi[D - 1] > prm.wall_top)
     m << "fluid particle went over the top of a wall at " << s.where(i) << ": x = (" << xi.transpose()
       << ") m, beyond the fluid region [(" << prm.fluid_lo.transpose() << "), (" << prm.fluid_hi.transpose()
       << ")] m above the walls' top at " << prm.wall_top << " m (higher walls keep such spray in the tank)";
-  else if ((xi.array() >= prm.domain_lo.array()).all() && (xi.array() <= prm.domain_hi.array()).all())
+  else if (in_domain)
     m << "fluid particle inside or behind a wall layer at " << s.where(i) << ": x = (" << xi.transpose()
       << ") m, the fluid region is [(" << prm.fluid_lo.transpose() << "), (" << prm.fluid_hi.transpose() << ")] m";
   else
