@@ -3,7 +3,9 @@
 // 1e4, 1e5 and 1e6 particles, at re/l0 = 2.1 and 3.1; StepDelta: the same
 // with the diffusive WC-MPS (its defaults), at re/l0 = 3.1; Step3D: a 3D dam break (the
 // SPHERIC Test 2 tank, column 1.2 m x 1 m x 0.55 m) of about 1e5 and 1e6 particles;
-// StepDelta3D: the same with the diffusive WC-MPS at re/l0 = 3.1.
+// StepDelta3D: the same with the diffusive WC-MPS at re/l0 = 3.1;
+// StepDeltaTangential: StepDelta at 1e5 with the shift tangential near the
+// free surface (integrators::FractionalStep::parameters::shifting_tangential).
 // Each benchmark iteration is one time step, after 20 warm-up steps.
 // Counters: particle-steps/s (items/s) and fluid particle-steps/s, seconds per step of every pass,
 // neighbour-list entries per particle, nanoseconds per list entry of each pass and
@@ -89,7 +91,7 @@ static void measure(benchmark::State& st, Sim& sim, long rss0) {
   st.counters["list_bytes"] = entries * sizeof(mps::Index) + (n + 1) * sizeof(mps::Index);
 }
 
-template <class Model>
+template <class Model, bool Tangential = false>
 static void Step(benchmark::State& st) {
   using S = typename Model::scalar;
   const double target = double(st.range(0));
@@ -100,6 +102,7 @@ static void Step(benchmark::State& st) {
   mps::Parameters<Model> p;
   p.spacing = S(l0);
   p.re_over_l0 = S(ratio);
+  if constexpr (Tangential) p.integrator.shifting_tangential = true;
   const long rss0 = rss_bytes();
   auto particles = dam.prepare(p);
   mps::Solver<Model> sim(std::move(particles), p);
@@ -145,6 +148,13 @@ BENCHMARK(Step<mps::model<2, float>>)->Name("StepFloat")->Apply(sweep);
 BENCHMARK(Step<mps::delta_wc_mps_model<2>>)
     ->Name("StepDelta")
     ->ArgsProduct({{10000, 100000, 1000000}, {31}})
+    ->ArgNames({"N", "re_x10"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+BENCHMARK(Step<mps::delta_wc_mps_model<2>, true>)
+    ->Name("StepDeltaTangential")
+    ->ArgsProduct({{100000}, {31}})
     ->ArgNames({"N", "re_x10"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()

@@ -503,8 +503,8 @@ TEST_CASE("parameters: one description lists every parameter once, with a unit a
       CHECK(!s.label.empty());
     });
   });
-  // case (4) + eos (2) + free surface (1) + turbulence (1) + pressure (1) + integrator (10) + neighbours (2)
-  CHECK(fields == 21);
+  // case (4) + eos (2) + free surface (1) + turbulence (1) + pressure (1) + integrator (11) + neighbours (2)
+  CHECK(fields == 22);
   CHECK(flags.count("dx") == 1);
   CHECK(flags.count("c0") == 1);
   CHECK(flags.count("keep-negative-pressure") == 1);
@@ -642,10 +642,70 @@ TEST_CASE("collision guard: approaching pairs closer than 0.6 l0 rebound with th
   CHECK(u(4).x() == Approx(-1).margin(1e-12));
 }
 
+// The particle shifting by its formula, brute force over every pair of the
+// solver's state (Lind et al. 2012, eq. 11): dr_i = -A l0^2 (d/n0) sum_j
+// r_ij w_ij / r_ij^2 over every particle the number density counts, for
+// n_i >= threshold n0; with `tangential`, less its component along the
+// direction towards the fluid neighbours the beta-test flags on that same
+// recount. Per fluid particle id: its position, its shift, whether it was
+// shifted (interior) and whether it has such neighbours (near the surface).
+struct ShiftByFormula {
+  mps::Vec<2> x, dr, normal;
+  bool interior = false, near_surface = false;
+};
+template <class St>
+std::map<std::int64_t, ShiftByFormula> shifts_by_formula(const St& s, double A, double threshold, bool tangential) {
+  const auto& P = s.particles;
+  const double re = s.kernel.radius(), n0 = s.reference.n0, l0 = s.params.spacing;
+  const auto counted = [&](std::size_t i) {
+    double count = 0;
+    for (std::size_t j = 0; j < P.size(); ++j) {
+      const double dist = (P.x.col(Eigen::Index(j)) - P.x.col(Eigen::Index(i))).norm();
+      if (j != i && dist < re) count += s.kernel(dist);
+    }
+    return count;
+  };
+  std::vector<double> count(P.size(), 0);
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == mps::Kind::Fluid) count[i] = counted(i);
+  std::map<std::int64_t, ShiftByFormula> out;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != mps::Kind::Fluid) continue;
+    ShiftByFormula f;
+    f.x = P.x.col(Eigen::Index(i));
+    mps::Vec<2> toward = mps::Vec<2>::Zero(), to_surface = mps::Vec<2>::Zero();
+    for (std::size_t j = 0; j < P.size(); ++j) {
+      const mps::Vec<2> r = P.x.col(Eigen::Index(j)) - f.x;
+      const double dist = r.norm();
+      if (j == i || dist >= re) continue;
+      toward += s.kernel(dist) / (dist * dist) * r;
+      if (P.kind[j] == mps::Kind::Fluid && s.free_surface.is_surface(count[j], n0)) to_surface += s.kernel(dist) * r;
+    }
+    f.interior = count[i] >= threshold * n0;
+    f.near_surface = to_surface.norm() > 0;
+    f.normal = f.near_surface ? mps::Vec<2>(to_surface.normalized()) : mps::Vec<2>::Zero();
+    if (f.interior) f.dr = -A * l0 * l0 * 2 / n0 * toward;
+    else f.dr.setZero();
+    if (tangential) f.dr -= f.dr.dot(f.normal) * f.normal;
+    out[P.id[i]] = f;
+  }
+  return out;
+}
+
+// The largest distance of a fluid particle of `P` from where `expect` puts it.
+template <class Ps>
+double worst_departure(const Ps& P, const std::map<std::int64_t, ShiftByFormula>& expect) {
+  double worst = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != mps::Kind::Fluid) continue;
+    const auto& f = expect.at(P.id[i]);
+    worst = std::max(worst, (mps::Vec<2>(P.x.col(Eigen::Index(i))) - (f.x + f.dr)).norm());
+  }
+  return worst;
+}
+
 TEST_CASE("particle shifting: interior particles move by -A l0^2 <grad C>, away from crowding; the surface stays",
           "[solver][shifting]") {
-  // Lind et al. (2012), eq. 11: dr_i = -A l0^2 (d/n0) sum_j r_ij w_ij / r_ij^2
-  // over every particle the number density counts, for n_i >= threshold n0.
   // From rest without gravity the prediction moves nothing but the shift, and
   // the pressure of the disturbed arrangement moves a particle by about
   // dt^2 |grad p| / rho, 1e-8 l0 at C = 1e-3: the step is the shift alone.
@@ -667,34 +727,15 @@ TEST_CASE("particle shifting: interior particles move by -A l0^2 <grad C>, away 
   const mps::Vec<2> right = parts.x.col(Eigen::Index(pushed)) + mps::Vec<2>(0.9 * l0, 0);  // its crowded neighbour
   mps::Solver<mps::model<2>> sim(std::move(parts), p);
 
-  // The expected displacement of each fluid particle, by id, summed over all particles.
-  const auto& s = sim.state();
-  const auto& P0 = s.particles;
-  const double re = s.kernel.radius(), n0 = s.reference.n0;
-  std::map<std::int64_t, mps::Vec<2>> start, expect;
+  const auto expect = shifts_by_formula(sim.state(), A, p.integrator.shifting_threshold, false);
   std::int64_t right_id = -1;
   int shifted = 0, surface = 0;
   double largest = 0;
-  for (std::size_t i = 0; i < P0.size(); ++i) {
-    if (P0.kind[i] != mps::Kind::Fluid) continue;
-    const mps::Vec<2> xi = P0.x.col(Eigen::Index(i));
-    if ((xi - right).norm() < 1e-9) right_id = P0.id[i];
-    double count = 0;
-    mps::Vec<2> toward = mps::Vec<2>::Zero();
-    for (std::size_t j = 0; j < P0.size(); ++j) {
-      const mps::Vec<2> r = P0.x.col(Eigen::Index(j)) - xi;
-      const double dist = r.norm();
-      if (j == i || dist >= re) continue;
-      count += s.kernel(dist);
-      toward += s.kernel(dist) / (dist * dist) * r;
-    }
-    const bool interior = count >= p.integrator.shifting_threshold * n0;
-    const mps::Vec<2> dr = interior ? mps::Vec<2>(-A * l0 * l0 * 2 / n0 * toward) : mps::Vec<2>::Zero();
-    shifted += interior && dr.norm() > 1e-4 * l0;
-    surface += !interior;
-    largest = std::max(largest, dr.norm());
-    start[P0.id[i]] = xi;
-    expect[P0.id[i]] = xi + dr;
+  for (const auto& [id, f] : expect) {
+    if ((f.x - right).norm() < 1e-9) right_id = id;
+    shifted += f.interior && f.dr.norm() > 1e-4 * l0;
+    surface += !f.interior;
+    largest = std::max(largest, f.dr.norm());
   }
   REQUIRE(right_id >= 0);
   INFO(shifted << " particles shifted by more than 1e-4 l0, " << surface << " surface particles; largest shift "
@@ -704,17 +745,18 @@ TEST_CASE("particle shifting: interior particles move by -A l0^2 <grad C>, away 
 
   sim.step();
   const auto& P = sim.particles();
-  double worst = 0, surface_moved = 0;
+  double surface_moved = 0;
   mps::Vec<2> moved_pushed = mps::Vec<2>::Zero(), moved_right = mps::Vec<2>::Zero();
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (P.kind[i] != mps::Kind::Fluid) continue;
     const auto id = P.id[i];
+    const auto& f = expect.at(id);
     const mps::Vec<2> x = P.x.col(Eigen::Index(i));
-    worst = std::max(worst, (x - expect.at(id)).norm());
-    if (expect.at(id) == start.at(id)) surface_moved = std::max(surface_moved, (x - start.at(id)).norm());
-    if (id == pushed_id) moved_pushed = x - start.at(id);
-    if (id == right_id) moved_right = x - start.at(id);
+    if (!f.interior) surface_moved = std::max(surface_moved, (x - f.x).norm());
+    if (id == pushed_id) moved_pushed = x - f.x;
+    if (id == right_id) moved_right = x - f.x;
   }
+  const double worst = worst_departure(P, expect);
   INFO("worst departure from the formula " << worst / l0 << " l0; a surface particle moved " << surface_moved / l0
                                            << " l0");
   CHECK(worst <= 1e-4 * largest);
@@ -722,6 +764,69 @@ TEST_CASE("particle shifting: interior particles move by -A l0^2 <grad C>, away 
   // The pushed particle goes back towards its site, the one it crowds away from it.
   CHECK(moved_pushed.x() < -0.1 * largest);
   CHECK(moved_right.x() > 0.1 * largest);
+}
+
+TEST_CASE("particle shifting, tangential near the surface: no shift towards the flagged particles, the full shift "
+          "elsewhere",
+          "[solver][shifting]") {
+  // A column whose fluid is disturbed everywhere (every particle moved by up
+  // to 0.05 l0 along each axis, a fixed pseudo-random pattern), so that every interior
+  // particle has a concentration gradient. With shifting_tangential the
+  // particles within re of a beta-flagged fluid particle move only along the
+  // surface: their displacement towards the flagged ones is zero, while the
+  // rest move by the full formula. Same single-step setting as the test above.
+  const double l0 = 0.01, A = 0.1;
+  const auto d = column(0.1, 0.1, 0.1);
+  auto p = params_for(d, l0);
+  p.gravity = mps::Vec<2>::Zero();
+  p.integrator.courant = 1e-3;
+  p.integrator.shifting = A;
+  p.integrator.shifting_tangential = true;
+  auto parts = d.build(l0, mps::model<2>::boundary::layers(p.re_over_l0 * l0, l0));
+  std::uint32_t seed = 12345;
+  const auto next = [&] {  // uniform in [-1, 1): a 32-bit linear congruential generator
+    seed = 1664525u * seed + 1013904223u;
+    return double(seed) / 2147483648.0 - 1;
+  };
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    if (parts.kind[i] == mps::Kind::Fluid)
+      for (int a = 0; a < 2; ++a) parts.x(a, Eigen::Index(i)) += 0.05 * l0 * next();
+  mps::Solver<mps::model<2>> sim(std::move(parts), p);
+
+  const auto full = shifts_by_formula(sim.state(), A, p.integrator.shifting_threshold, false);
+  const auto expect = shifts_by_formula(sim.state(), A, p.integrator.shifting_threshold, true);
+  int band = 0, deep = 0;
+  double largest = 0, towards_before = 0, along_band = 0;
+  for (const auto& [id, f] : expect) {
+    largest = std::max(largest, full.at(id).dr.norm());
+    if (!f.interior) continue;
+    if (f.near_surface) {
+      ++band;
+      towards_before = std::max(towards_before, std::abs(full.at(id).dr.dot(f.normal)));
+      along_band = std::max(along_band, f.dr.norm());
+    } else
+      ++deep;
+  }
+  INFO(band << " shifted particles near the surface, " << deep << " deeper; the largest full shift towards the "
+            "surface " << towards_before / l0 << " l0, the largest tangential one " << along_band / l0 << " l0");
+  REQUIRE(band >= 10);
+  REQUIRE(deep >= 10);
+  REQUIRE(towards_before > 0.1 * largest);  // the test can fail: there is a normal part to remove
+  REQUIRE(along_band > 0.1 * largest);      // and a tangential part to keep
+
+  sim.step();
+  const auto& P = sim.particles();
+  double towards_after = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != mps::Kind::Fluid) continue;
+    const auto& f = expect.at(P.id[i]);
+    if (f.near_surface) towards_after = std::max(towards_after, std::abs((P.x.col(Eigen::Index(i)) - f.x).dot(f.normal)));
+  }
+  const double worst = worst_departure(P, expect);
+  INFO("worst departure from the formula " << worst / l0 << " l0; largest move towards the surface "
+                                           << towards_after / l0 << " l0");
+  CHECK(worst <= 1e-4 * largest);
+  CHECK(towards_after <= 1e-4 * largest);
 }
 
 TEST_CASE("single precision: model<2, float> runs a dam break and follows double's", "[solver][float]") {

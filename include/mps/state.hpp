@@ -74,6 +74,9 @@ struct State {
   /// The particle shifting's displacement in the step under way [m]; sized by
   /// an integrator that shifts, empty otherwise.
   VecField<D, S> shift;
+  /// Per-particle scalar workspace (the shifting's recounted number density);
+  /// its contents do not outlive a step.
+  ScalarField<S> scratch;
   /// Per-thread workspace of the integrator: (i, j) index pairs, flattened.
   std::vector<std::vector<Index>> close_pairs;
 
@@ -124,6 +127,7 @@ struct State {
     }
     if (work.cols() != n) work.resize(D, n);  // workspaces: their contents do not outlive a step
     if (shift.cols() > 0 && shift.cols() != n) shift.resize(D, n);
+    if (scratch.size() > 0 && scratch.size() != n) scratch.resize(n);
   }
 
   /// "step N, t = T s, particle id I (kind)" for messages.

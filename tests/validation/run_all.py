@@ -500,7 +500,7 @@ if "implicit" in only:
 # the first peak and its time and the second peak; then the sound-speed study
 # of section 4 (l0 = 0.015 m, c0 = 10, 25, 35 m/s, to 2 s) with this scheme;
 # and still water, Zhou (l0 = 0.01 m) and Martin & Moyce (a/40) with
-# --surface-extrapolation and with --shifting 0.
+# --surface-extrapolation, with --shifting 0 and with --shifting-tangential.
 # The Zhou runs end at 2.2 s, after the reflected wave has passed both gauges:
 # with this scheme's lower viscosity a splash particle of the run-up jet went
 # over the 2.0 m wall top at t = 2.47 s (l0 = 0.01 m) and the run stopped.
@@ -518,13 +518,15 @@ if "delta" in only:
                      "--scheme", "delta-wc-mps")
         zhou_rows(side, "l0 = %g m:" % zl0, out, r)
         zres[zl0] = (mpsval.read_csv(os.path.join(out, "probes.csv")), r)
-    # Two variants of the defaults, each on still water and the Zhou case at
+    # Three variants of the defaults, each on still water and the Zhou case at
     # l0 = 0.01 m and Martin & Moyce at a/40: the surface particles' pressure
     # extrapolated from the interior (--surface-extrapolation, off by default),
-    # and the defaults without particle shifting (--shifting 0).
+    # the defaults without particle shifting (--shifting 0), and the shift
+    # tangential near the free surface (--shifting-tangential, off by default).
     hl0, (zl0, zend), mm_l0 = (0.02, (0.03, 1.4), 0.05715 / 10) if args.quick else (0.01, (0.01, 1.5), 0.05715 / 40)
     for label, tag, flags in (("surface extrapolation", "extrapolated", ["--surface-extrapolation"]),
-                              ("without shifting", "unshifted", ["--shifting", 0])):
+                              ("without shifting", "unshifted", ["--shifting", 0]),
+                              ("tangential shifting", "tangential", ["--shifting-tangential"])):
         ext = ["--scheme", "delta-wc-mps"] + flags
         out, r = run("hydrostatic", "hydro_delta-wc-mps_%s_l0_%.3f" % (tag, hl0), "--dx", hl0, "--end-time",
                      0.3 if args.quick else 1.0, *ext)

@@ -96,6 +96,25 @@ struct FractionalStep {
     /// itself) are not moved. 0 switches it off.
     double shifting = 0;
     double shifting_threshold = 0.99;
+    /// Near the free surface only the shift's tangential part (after Lind et
+    /// al. 2012, sec. 3.3): a shifted particle with fluid neighbours that the
+    /// model's free-surface test flags (on the number density recounted in the
+    /// same pass) loses the component of dr_i along
+    /// n_i = sum_{j flagged} r_ij w_ij / |...|, the direction towards them.
+    /// Why: shifting pulls particles down the concentration gradient, and the
+    /// surface's is the kernel's truncation, not crowding. In a draining
+    /// reservoir the outermost layers pack (the p = 0 at their centres leaves
+    /// them less support than the weight they carry: Kleefsman et al. 2005 at
+    /// l0 = 0.05 m with the diffusive scheme, the second layer recounts 1.05 n0
+    /// at 1 s against the lattice's 0.97 n0, with shifting or without), the
+    /// layers below shift away from that crowding, and the whole reservoir
+    /// packs to the same recount, 1.06-1.08 n0, which an evolved number density
+    /// does not see: the water stands low (H4 0.035 m below the record over
+    /// t in [0.8, 2.5] s, 0.020 m without shifting). With the tangential shift
+    /// the reservoir below the surface layers recounts 0.98-0.99 n0, as without
+    /// shifting; but the Zhou P1 noise at l0 = 0.005 m reads 0.029 rho g H
+    /// against 0.011-0.013. Off by default (the README's measurements).
+    bool shifting_tangential = false;
 
     template <class V>
     void describe(V& v) {
@@ -126,6 +145,10 @@ struct FractionalStep {
       v(Spec{.key = "shifting_threshold", .flag = "shifting-threshold", .label = "shifting threshold",
              .note = "particles with n < this x n0 are not shifted", .lo = 0, .hi = 2, .lo_open = true},
         shifting_threshold);
+      v(Spec{.key = "shifting_tangential", .flag = "shifting-tangential",
+             .label = "within re of a free-surface particle the shift is tangential to the surface",
+             .note = "false: the full shift wherever n >= threshold x n0"},
+        shifting_tangential);
       v(Spec{.key = "corrected_gradient", .flag = "corrected-gradient",
              .label = "pressure gradient corrected by the moment matrix (exact for linear fields)"},
         corrected_gradient);
@@ -248,9 +271,12 @@ struct FractionalStep {
     const auto counted = boundary::participants<B, Use::number_density>(kind);
     const S shift_scale = -S(prm.shifting) * l0 * l0 * operators::gradient_scale<D>(n0);
     const S interior = S(prm.shifting_threshold) * n0;
+    const bool tangential = prm.shifting_tangential;
     const auto predict = [&]<bool Shift>(std::bool_constant<Shift>) {
-      if constexpr (Shift)
+      if constexpr (Shift) {
         if (s.shift.cols() != P.x.cols()) s.shift.setZero(D, P.x.cols());
+        if (tangential && s.scratch.size() != P.x.cols()) s.scratch.setZero(P.x.cols());
+      }
       const auto either = [&](std::size_t j) {
         return viscous(j) || (turbulent && gradient(j)) || (Shift && counted(j));
       };
@@ -276,9 +302,28 @@ struct FractionalStep {
         const S nu_t = s.turbulence.eddy_viscosity(grad, n0, l0);
         s.nu_t[k] = nu_t;
         s.work.col(k) = dt * (lap_scale * ((nu0 + nu_t) * lap.sum + nu_art * lap_art.sum) + g);
-        if constexpr (Shift)
+        if constexpr (Shift) {
           s.shift.col(k) = count >= interior ? Vec<D, S>(shift_scale * toward) : Vec<D, S>::Zero();
+          if (tangential) s.scratch[k] = count;
+        }
       });
+      // The tangential shift near the surface (parameters::shifting_tangential),
+      // from every fluid particle's count of the pass above.
+      if constexpr (Shift)
+        if (tangential)
+          operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
+            const auto k = static_cast<Eigen::Index>(i);
+            if (!(s.scratch[k] >= interior)) return;  // not shifted
+            Vec<D, S> to_surface = Vec<D, S>::Zero();
+            c.for_each_pair(i, fluid, [&](const auto& p) {
+              if (s.free_surface.is_surface(s.scratch[p.j], n0)) to_surface += p.w * p.r;
+            });
+            const S norm = to_surface.norm();
+            if (norm > 0) {
+              const Vec<D, S> normal = to_surface / norm;
+              s.shift.col(k) -= s.shift.col(k).dot(normal) * normal;
+            }
+          });
       operators::for_each_target(P.size(), fluid, [&](std::size_t i) {
         const auto k = static_cast<Eigen::Index>(i);
         P.u.col(k) += s.work.col(k);

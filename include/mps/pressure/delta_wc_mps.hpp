@@ -120,7 +120,15 @@
 // A = 0.005; the target is 0.03), the Martin & Moyce front at a/40
 // 9.9 -> 10.5 %; still water as quiet (bed std 0.1 % rho g H at 0.01 m).
 // (Measured 2026-12-24, one run each; the README's Kleefsman section has
-// the rest.)
+// the rest.) The packing starts at the surface: the outermost layers, at
+// p = 0, pack with or without shifting (the second recounts 1.05 n0 at 1 s
+// at l0 = 0.05 m, the lattice's 0.97 n0), and the shift then carries that
+// crowding down through the reservoir. A shift that is tangential near the
+// surface (integrators::FractionalStep::parameters::shifting_tangential,
+// off by default) stops it there without reaching the rate: the reservoir
+// below recounts 0.98-0.99 n0, H4 over [0.8, 2.5] s reads 0.023 m against
+// 0.036 m at l0 = 0.05 m, and the Zhou P1 face noise at l0 = 0.01 m is
+// 0.021 against 0.018 rho g H (measured 2026-12-25, one run each).
 
 #include <algorithm>
 #include <cmath>
